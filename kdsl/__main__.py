@@ -1,0 +1,5 @@
+"""``python -m kdsl``: the command line."""
+
+from kdsl.cli import main
+
+main()

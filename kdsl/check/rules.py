@@ -1,0 +1,3 @@
+"""Check stage: the list of semantic rules (each ``rule(model, diags)``)."""
+
+RULES: list = []

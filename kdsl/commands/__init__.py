@@ -1,0 +1,1 @@
+"""CLI commands contributed by later stages; each module defines ``register(app)``."""

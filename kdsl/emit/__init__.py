@@ -1,0 +1,1 @@
+"""Emitters: pure functions from the Model IR to generated files, one module per target."""

@@ -1,0 +1,1 @@
+"""Front ends: the DSL and YAML spellings of a model, both producing the same Model IR."""

@@ -1,0 +1,1 @@
+"""Lowerings: views of the IR that several targets share (relational model, namers, features)."""

@@ -1,0 +1,1 @@
+"""Syntax stage: the lark grammar, its parser, and the transformer that builds IR."""

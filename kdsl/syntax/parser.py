@@ -1,0 +1,218 @@
+"""Syntax stage: text → lark parse tree, with syntax errors turned into diagnostics.
+
+The grammar lives in ``grammar/kdsl.lark`` (a data file, as lark intends). Indentation is
+handled by lark's Indenter post-lexer; a depth guard in the same post-lexer refuses
+pathologically deep nesting before it can exhaust the recursion of later stages.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+from typing import Iterator
+
+from lark import Lark, Token, Tree
+from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
+from lark.indenter import DedentError, Indenter
+
+from kdsl.diagnostics import Diagnostic
+from kdsl.ir import Span
+from kdsl.resources import grammar_path
+
+MAX_DEPTH = 64  # parentheses, brackets and indented blocks together
+
+_TOKEN_WORDS = {
+    "NAME": "a name",
+    "STRING": "a string",
+    "NUMBER": "a number",
+    "_NL": "the end of the line",
+    "_INDENT": "an indented block",
+    "_DEDENT": "the end of the block",
+    "LPAR": "'('",
+    "RPAR": "')'",
+    "LSQB": "'['",
+    "RSQB": "']'",
+    "LBRACE": "'{'",
+    "RBRACE": "'}'",
+    "COMMA": "','",
+    "COLON": "':'",
+    "EQUAL": "'='",
+    "DOT": "'.'",
+    "PERCENT": "'%'",
+    "COMPARE_OP": "a comparison",
+    "BOUND_OP": "a bound such as '> 0'",
+    "ADD_OP": "'+' or '-'",
+    "MUL_OP": "'*' or '/'",
+    "$END": "the end of the file",
+}
+
+
+class DepthError(Exception):
+    def __init__(self, token: Token) -> None:
+        self.token = token
+
+
+class _KdslIndenter(Indenter):
+    NL_type = "_NL"
+    OPEN_PAREN_types = ["LPAR", "LSQB", "LBRACE"]
+    CLOSE_PAREN_types = ["RPAR", "RSQB", "RBRACE"]
+    INDENT_type = "_INDENT"
+    DEDENT_type = "_DEDENT"
+    tab_len = 8
+
+    def _process(self, stream: Iterator[Token]) -> Iterator[Token]:
+        for tok in super()._process(stream):
+            depth = self.paren_level + len(self.indent_level)
+            if depth > MAX_DEPTH:
+                raise DepthError(tok)
+            yield tok
+
+
+@lru_cache(maxsize=1)
+def _parser() -> Lark:
+    return Lark(
+        grammar_path().read_text(encoding="utf-8"),
+        parser="lalr",
+        postlex=_KdslIndenter(),
+        propagate_positions=True,
+        maybe_placeholders=True,
+        cache=False,
+    )
+
+
+def token_span(tok: Token, file: str) -> Span:
+    return Span(
+        file=file,
+        line=tok.line or 1,
+        column=tok.column or 1,
+        end_line=tok.end_line,
+        end_column=tok.end_column,
+    )
+
+
+def _describe(tok: Token) -> str:
+    if tok.type == "$END":
+        return "the end of the file"
+    if tok.type == "_NL":
+        return "the end of the line"
+    if tok.type == "_INDENT":
+        return "an indented block"
+    if tok.type == "_DEDENT":
+        return "the end of an indented block"
+    return f"'{tok.value}'"
+
+
+def _expected(names: set[str]) -> str:
+    words = sorted({_TOKEN_WORDS.get(n, f"'{n.lower()}'") for n in names if not n.startswith("__")})
+    if len(words) > 6:
+        words = words[:6] + ["..."]
+    return ", ".join(words)
+
+
+def _eof_span(text: str, file: str) -> Span:
+    lines = text.split("\n")
+    while len(lines) > 1 and lines[-1].strip() == "":
+        lines.pop()
+    return Span(file=file, line=len(lines), column=len(lines[-1]) + 1)
+
+
+def parse_text(text: str, file: str) -> tuple[Tree | None, Diagnostic | None]:
+    """Parse one file's text; return the tree, or the syntax error as a diagnostic."""
+    source = text if text.endswith("\n") else text + "\n"
+    try:
+        return _parser().parse(source), None
+    except DepthError as e:
+        return None, Diagnostic(
+            "KD009",
+            f"nesting is deeper than {MAX_DEPTH} levels",
+            token_span(e.token, file),
+            hint="split the expression or block into smaller definitions",
+        )
+    except DedentError as e:
+        line = _dedent_line(source, str(e))
+        return None, Diagnostic(
+            "KD004",
+            "this line's indentation matches no enclosing block",
+            Span(file=file, line=line, column=1),
+            hint="indent with the same number of spaces as a line above it",
+        )
+    except UnexpectedCharacters as e:
+        ch = source[e.pos_in_stream] if e.pos_in_stream is not None and e.pos_in_stream < len(source) else "?"
+        hint = None
+        if ch == "'":
+            hint = "strings are written in double quotes"
+        elif ch == "\t":
+            hint = "indent with spaces"
+        return None, Diagnostic(
+            "KD001",
+            f"unexpected character {ch!r}",
+            Span(file=file, line=e.line, column=e.column, end_line=e.line, end_column=e.column + 1),
+            hint=hint,
+        )
+    except UnexpectedEOF as e:
+        return None, Diagnostic(
+            "KD003",
+            f"the file ends too early; expected {_expected(set(e.expected))}",
+            _eof_span(text, file),
+        )
+    except UnexpectedToken as e:
+        tok = e.token
+        if tok.type == "$END":
+            return None, Diagnostic(
+                "KD003",
+                f"the file ends too early; expected {_expected(set(e.expected))}",
+                _eof_span(text, file),
+            )
+        span = token_span(tok, file)
+        if tok.type in ("_INDENT", "_DEDENT", "_NL"):
+            span = _span_for_layout_token(source, tok, file)
+        code = "KD004" if tok.type == "_INDENT" else "KD002"
+        message = f"unexpected {_describe(tok)}; expected {_expected(set(e.expected))}"
+        hint = _hint_for(tok, set(e.expected))
+        return None, Diagnostic(code, message, span, hint=hint)
+    except UnexpectedInput as e:  # pragma: no cover - other lark input errors
+        return None, Diagnostic("KD002", str(e).splitlines()[0], Span(file=file, line=e.line, column=e.column))
+
+
+def _span_for_layout_token(source: str, tok: Token, file: str) -> Span:
+    """Layout tokens sit at the end of a line; point at the first non-blank of the next line."""
+    lines = source.split("\n")
+    line = tok.end_line or tok.line or 1
+    if tok.type == "_NL":
+        return Span(file=file, line=tok.line or 1, column=tok.column or 1)
+    while line <= len(lines) and lines[line - 1].strip() == "":
+        line += 1
+    if line > len(lines):
+        line = len(lines)
+    text = lines[line - 1]
+    col = len(text) - len(text.lstrip()) + 1
+    return Span(file=file, line=line, column=col, end_line=line, end_column=len(text.rstrip()) + 1)
+
+
+def _dedent_line(source: str, message: str) -> int:
+    """Find the first line whose indentation is not one of the open block levels."""
+    levels = [0]
+    for no, raw in enumerate(source.split("\n"), start=1):
+        stripped = raw.strip()
+        if not stripped or stripped.startswith("#"):
+            continue
+        indent = len(raw.expandtabs(8)) - len(raw.expandtabs(8).lstrip())
+        if indent > levels[-1]:
+            levels.append(indent)
+        else:
+            while indent < levels[-1]:
+                levels.pop()
+            if indent != levels[-1]:
+                return no
+    return 1
+
+
+def _hint_for(tok: Token, expected: set[str]) -> str | None:
+    if tok.type == "_INDENT":
+        return "only the body of a block is indented; align this line with the one above"
+    if tok.type == "NAME" and "COLON" in expected:
+        return "attributes and parameters are written 'name: Type'"
+    if "RPAR" in expected and tok.type == "NAME":
+        return "separate arguments with ','"
+    if tok.type == "NAME" and tok.value in {"True", "False"}:
+        return "booleans are written true and false"
+    return None
