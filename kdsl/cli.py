@@ -105,20 +105,32 @@ def build(
 @app.command()
 def check(
     model_dir: Path = ModelDir,
+    fix: bool = typer.Option(False, "--fix", help="Rebuild the generated output when it is out of date."),
+    reason: bool = typer.Option(False, "--reason", help="Also run the HermiT reasoner on every ontology (needs Java)."),
+    out: Optional[Path] = typer.Option(None, "--out", help="The generated folder to compare [default: MODEL_DIR/generated]."),
     fmt: Format = FormatOpt,
 ) -> None:
-    """Run the semantic rules and every target's checks without writing anything."""
+    """Check the model: semantic rules, every target's limits, agreement between the generated
+    artifacts, and that the committed generated output is in sync with the model."""
     from kdsl import build as b
 
     result = b.compile_model(model_dir)
-    extra_checks = _extension("kdsl.consistency", "check_all")
-    if extra_checks is not None and result.ok:
-        extra_checks(result, model_dir)
+    if result.ok:
+        from kdsl.consistency import check_all
+
+        check_all(result, model_dir, out, reason=reason)
+    if fix and result.model is not None and not any(
+        d.is_error and d.code != "KD302" for d in result.diagnostics
+    ):
+        if any(d.code == "KD302" for d in result.diagnostics):
+            b.build(model_dir, out)
+            result.diagnostics.items = [d for d in result.diagnostics if d.code != "KD302"]
+            typer.echo(f"rebuilt {b.shown(out or b.default_out(model_dir))}", err=True)
     report(result.diagnostics, result.sources, fmt)
     if not result.ok or result.diagnostics.has_errors:
         raise typer.Exit(EXIT_MODEL)
     if fmt is Format.text:
-        typer.echo("ok", err=True)
+        typer.echo("ok: the model is consistent and its generated output is in sync", err=True)
 
 
 def _extension(module: str, attr: str):

@@ -1,0 +1,116 @@
+"""Consistency stage (``kdsl check``): generated output in sync, and all artifacts agreeing.
+
+Two families of findings, both diagnostics:
+
+* **in sync** (KD302): the committed ``generated/`` folder equals a fresh build, file by file;
+  a stale file is shown as a short unified diff, with the hint that ``kdsl build`` fixes it.
+  Only outputs are compared — editing a comment in the model changes no output and so no
+  finding (the manifest's model hashes are informative, not compared).
+* **cross-artifact** (KD301, KD303, KD304): see ``kdsl/consistency/artifacts.py``.
+"""
+
+from __future__ import annotations
+
+import difflib
+import json
+from pathlib import Path
+
+from kdsl.build import MANIFEST, BuildResult, default_out, existing_files, manifest_text
+from kdsl.diagnostics import Diagnostics
+from kdsl.frontend.files import display_path
+from kdsl.ir import Span
+
+DIFF_LINES = 24  # per stale file
+
+
+def check_all(result: BuildResult, model_dir: Path, out: Path | None = None, reason: bool = False) -> None:
+    """Everything ``kdsl check`` adds to the semantic rules; findings go to result.diagnostics."""
+    from kdsl.consistency.artifacts import check_artifacts
+
+    check_artifacts(result, result.diagnostics, reason=reason)
+    check_in_sync(result, out or default_out(model_dir), result.diagnostics)
+
+
+def check_in_sync(result: BuildResult, out: Path, diags: Diagnostics) -> list[str]:
+    """Compare a fresh build with the files in ``out``; return the stale relative paths."""
+    shown = display_path(out)
+    if not out.is_dir():
+        diags.error(
+            "KD302",
+            f"{shown} does not exist: the model has never been built there",
+            hint=f"run 'kdsl build' to create it",
+        )
+        return ["."]
+    on_disk = existing_files(out)
+    fresh = dict(result.files)
+    stale: list[str] = []
+    for rel in sorted(set(fresh) | set(on_disk)):
+        if rel == MANIFEST:
+            continue
+        path = out / rel
+        if rel not in on_disk:
+            diags.error("KD302", f"{display_path(path)} is missing from the generated output", hint="run 'kdsl build'")
+            stale.append(rel)
+            continue
+        if rel not in fresh:
+            diags.error(
+                "KD302",
+                f"{display_path(path)} is not produced by the model any more",
+                Span(file=display_path(path), line=1, column=1),
+                hint="run 'kdsl build' (it removes files the model no longer produces)",
+            )
+            stale.append(rel)
+            continue
+        old = on_disk[rel].decode("utf-8", errors="replace")
+        new = fresh[rel]
+        if old != new:
+            stale.append(rel)
+            diags.error(
+                "KD302",
+                f"{display_path(path)} is out of date with the model:\n{short_diff(old, new, display_path(path))}",
+                Span(file=display_path(path), line=first_difference(old, new), column=1),
+                hint="run 'kdsl build' (or 'kdsl check --fix') to regenerate it",
+            )
+    _check_manifest(result, out, on_disk, diags)
+    return stale
+
+
+def _check_manifest(result: BuildResult, out: Path, on_disk: dict[str, bytes], diags: Diagnostics) -> None:
+    """The manifest's output hashes must describe the files beside it (catches hand edits)."""
+    raw = on_disk.get(MANIFEST)
+    if raw is None:
+        diags.error("KD302", f"{display_path(out / MANIFEST)} is missing", hint="run 'kdsl build'")
+        return
+    try:
+        recorded = json.loads(raw)["outputs"]
+    except (ValueError, KeyError, TypeError):
+        diags.error("KD302", f"{display_path(out / MANIFEST)} is not a kdsl manifest", hint="run 'kdsl build'")
+        return
+    fresh = json.loads(manifest_text(result, out.parent))["outputs"]
+    if recorded != fresh:
+        changed = sorted(k for k in set(recorded) | set(fresh) if recorded.get(k) != fresh.get(k))
+        diags.error(
+            "KD302",
+            f"{display_path(out / MANIFEST)} does not match the outputs ({', '.join(changed[:5])}"
+            + (", ..." if len(changed) > 5 else "")
+            + ")",
+            hint="run 'kdsl build'",
+        )
+
+
+def first_difference(old: str, new: str) -> int:
+    for no, (a, b) in enumerate(zip(old.splitlines(), new.splitlines()), start=1):
+        if a != b:
+            return no
+    return min(len(old.splitlines()), len(new.splitlines())) + 1
+
+
+def short_diff(old: str, new: str, name: str) -> str:
+    lines = list(
+        difflib.unified_diff(
+            old.splitlines(), new.splitlines(), fromfile=f"{name} (committed)", tofile=f"{name} (model)", lineterm="", n=1
+        )
+    )
+    if len(lines) > DIFF_LINES:
+        lines = lines[:DIFF_LINES] + [f"... ({len(lines) - DIFF_LINES} more diff lines)"]
+    return "\n".join("    " + line for line in lines)
