@@ -8,7 +8,7 @@ pathologically deep nesting before it can exhaust the recursion of later stages.
 from __future__ import annotations
 
 from functools import lru_cache
-from typing import Iterator
+from typing import Callable, Iterator
 
 from lark import Lark, Token, Tree
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
@@ -216,3 +216,135 @@ def _hint_for(tok: Token, expected: set[str]) -> str | None:
     if tok.type == "NAME" and tok.value in {"True", "False"}:
         return "booleans are written true and false"
     return None
+
+
+# ---------------------------------------------------------------- fragments (the YAML front end)
+#
+# The YAML spelling writes formulas, conditions, effects, commands and values as strings in the
+# DSL's own notation. They are parsed by the same grammar, started at the rule for that kind of
+# text; positions are moved into the YAML file so spans and carets point at the YAML source.
+
+# start rule → whether its grammar rule ends with a line break (_NL), which is then supplied
+FRAGMENT_RULES: dict[str, bool] = {
+    "formula": False,
+    "condition": False,
+    "effect": False,
+    "command_line": True,
+    "value": False,
+    "detector": False,
+    "percent": False,
+    "attribute": True,
+    "type_def": True,
+}
+
+Locate = Callable[[int], tuple[int, int]]
+
+
+@lru_cache(maxsize=1)
+def _fragment_parser() -> Lark:
+    return Lark(
+        grammar_path().read_text(encoding="utf-8"),
+        parser="lalr",
+        postlex=_KdslIndenter(),
+        propagate_positions=True,
+        maybe_placeholders=True,
+        cache=False,
+        start=list(FRAGMENT_RULES),
+    )
+
+
+def parse_fragment(
+    text: str, rule: str, file: str, line: int = 1, col: int = 1, *, locate: Locate | None = None
+) -> tuple[Tree | None, Diagnostic | None]:
+    """Parse ``text`` as one ``rule`` of the grammar (a condition, a formula, a command, ...).
+
+    A fragment is one logical line: line breaks in it count as spaces. Positions in the tree
+    and in the error are moved to the file: by default the fragment starts at ``line``:``col``
+    on one line; ``locate`` maps an offset in ``text`` to a (line, column) of the file instead
+    (for quoted or folded YAML scalars, whose text is not the source character for character).
+    """
+    if rule not in FRAGMENT_RULES:
+        raise ValueError(f"no fragment rule {rule!r}")
+    if locate is None:
+        locate = lambda offset: (line, col + offset)  # noqa: E731
+    body = text.replace("\r", " ").replace("\n", " ")
+    source = body + "\n" if FRAGMENT_RULES[rule] else body
+    try:
+        tree = _fragment_parser().parse(source, start=rule)
+    except DepthError as e:
+        return None, Diagnostic(
+            "KD009",
+            f"nesting is deeper than {MAX_DEPTH} levels",
+            _fragment_span(file, locate, e.token.start_pos or 0, e.token.end_pos or 0),
+            hint="split the expression into smaller definitions",
+        )
+    except UnexpectedCharacters as e:
+        pos = e.pos_in_stream or 0
+        ch = source[pos] if pos < len(source) else "?"
+        hint = "strings are written in double quotes" if ch == "'" else None
+        return None, Diagnostic("KD001", f"unexpected character {ch!r}", _fragment_span(file, locate, pos, pos + 1), hint=hint)
+    except UnexpectedToken as e:
+        tok = e.token
+        if tok.type in ("$END", "_NL", "_DEDENT") or (tok.start_pos or 0) >= len(body):
+            return None, _fragment_eof(body, file, locate, set(e.expected))
+        span = _fragment_span(file, locate, tok.start_pos or 0, tok.end_pos or 0)
+        message = f"unexpected {_describe(tok)}; expected {_fragment_expected(set(e.expected))}"
+        return None, Diagnostic("KD002", message, span, hint=_hint_for(tok, set(e.expected)))
+    except UnexpectedEOF as e:
+        return None, _fragment_eof(body, file, locate, set(e.expected))
+    except UnexpectedInput as e:  # pragma: no cover - other lark input errors
+        pos = getattr(e, "pos_in_stream", 0) or 0
+        return None, Diagnostic("KD002", str(e).splitlines()[0], _fragment_span(file, locate, pos, pos + 1))
+    _move_positions(tree, locate)
+    return tree, None
+
+
+def _fragment_eof(body: str, file: str, locate: Locate, expected: set[str]) -> Diagnostic:
+    end = len(body.rstrip())
+    shown = body.strip()
+    if len(shown) > 40:
+        shown = shown[:37] + "..."
+    return Diagnostic(
+        "KD003",
+        f"'{shown}' ends too early; expected {_fragment_expected(expected)}",
+        _fragment_span(file, locate, end, end + 1),
+    )
+
+
+def _fragment_expected(names: set[str]) -> str:
+    words = _expected(names)
+    return words.replace("the end of the line", "the end of the text").replace("the end of the file", "the end of the text")
+
+
+def _fragment_span(file: str, locate: Locate, start: int, end: int) -> Span:
+    line, col = locate(start)
+    end_line, end_col = locate(max(start, end - 1))
+    return Span(file=file, line=line, column=col, end_line=end_line, end_column=end_col + 1)
+
+
+def _move_positions(tree: Tree, locate: Locate) -> None:
+    """Rewrite the line/column of every token and tree node with ``locate``."""
+
+    def move(obj, start: int, end: int) -> None:
+        obj.line, obj.column = locate(start)
+        end_line, end_col = locate(max(start, end - 1))
+        obj.end_line, obj.end_column = end_line, end_col + 1
+
+    stack: list = [tree]
+    while stack:
+        node = stack.pop()
+        if isinstance(node, Tree):
+            meta = node.meta
+            if not getattr(meta, "empty", True):
+                move(meta, meta.start_pos, meta.end_pos)
+            stack.extend(node.children)
+        elif isinstance(node, Token) and node.start_pos is not None:
+            move(node, node.start_pos, node.end_pos if node.end_pos is not None else node.start_pos + len(node))
+
+
+@lru_cache(maxsize=1)
+def name_pattern() -> "re.Pattern[str]":
+    """The grammar's NAME terminal as a regular expression (names written outside the grammar)."""
+    import re
+
+    return re.compile(_fragment_parser().get_terminal("NAME").pattern.to_regexp())

@@ -1,0 +1,495 @@
+"""YAML front end: one ``.yaml`` model file → its top-level IR items and imports (like read_dsl).
+
+The YAML spelling (docs/yaml.md) is a mapping of sections — ``imports``, ``ontology``,
+``types``, ``enums``, ``classes``, ``relations``, ``predicates``, ``functions``, ``actions``,
+``scenarios``, ``usecases``, ``settings`` — whose entries are keyed by name, in declaration
+order. Formulas, conditions, effects, robot commands and attribute types are strings in the
+DSL's own notation, parsed by the DSL grammar's sub-rules and turned into IR by the same
+transformer as the DSL, so both spellings give equal IR; world instances and settings are YAML
+mappings, lists and scalars. Every node gets a span in the YAML file.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Callable
+
+from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
+
+from kdsl import ir
+from kdsl.diagnostics import Diagnostics, did_you_mean
+from kdsl.frontend.files import FileItems, display_path
+from kdsl.frontend.yaml_nodes import Field, YamlDoc, is_null, is_quoted
+from kdsl.syntax.parser import MAX_DEPTH, name_pattern, parse_fragment
+from kdsl.syntax.transformer import ToIR
+
+SECTIONS = (
+    "imports",
+    "ontology",
+    "types",
+    "enums",
+    "classes",
+    "relations",
+    "predicates",
+    "functions",
+    "actions",
+    "scenarios",
+    "usecases",
+    "settings",
+)
+INSTANCE_KEYS = ("class", "name", "slots")  # reserved in a world instance; other keys are attributes
+
+
+def read_yaml(path: Path, text: str, diags: Diagnostics) -> FileItems:
+    """Read one YAML model file; problems go to ``diags`` and reading goes on where it can."""
+    doc = YamlDoc(display_path(path), text, diags)
+    root = doc.compose()
+    out = FileItems()
+    if root is None:
+        return out
+    reader = _Reader(doc, out)
+    sections = doc.mapping(root, "a model file", hint=f"a model file is a mapping of sections: {', '.join(SECTIONS)}")
+    seen: set[str] = set()
+    for f in sections or ():
+        if f.name not in SECTIONS:
+            doc.error(f.key, f"unknown section '{f.name}'", did_you_mean(f.name, SECTIONS) or f"the sections are: {', '.join(SECTIONS)}")
+            continue
+        if f.name in seen:
+            doc.error(f.key, f"section '{f.name}' appears twice in this file", "merge the two into one")
+            continue
+        seen.add(f.name)
+        getattr(reader, "section_" + f.name)(f.value)
+    return out
+
+
+class _Reader:
+    """Reads the sections of one file into ``out``, one method per section or construct."""
+
+    def __init__(self, doc: YamlDoc, out: FileItems) -> None:
+        self.doc = doc
+        self.out = out
+        self.ir = ToIR(doc.file, doc.diags)
+
+    # ------------------------------------------------------------ helpers
+    def fragment(self, node: Node, rule: str, what: str, prefix: str = ""):
+        """A string in DSL notation → its IR, through the grammar rule ``rule``."""
+        text = self.doc.text_of(node, what)
+        if text is None:
+            return None
+        tree, error = parse_fragment(prefix + text, rule, self.doc.file, locate=self.doc.locate(node, len(prefix)))
+        if error is not None:
+            self.doc.diags.add(error)
+            return None
+        return self.ir.transform(tree)
+
+    def fragments(self, node: Node, rule: str, what: str) -> tuple:
+        items = self.doc.items(node, what) or ()
+        return tuple(x for x in (self.fragment(i, rule, what) for i in items) if x is not None)
+
+    def entries(self, node: Node, what: str) -> list[tuple[str, Field]]:
+        """The named entries of a section: ``Name: definition`` with valid names."""
+        out = []
+        for f in self.doc.mapping(node, what) or ():
+            name = self.doc.name_of(f.key, f"a name in {what}")
+            if name is not None:
+                out.append((name, f))
+        return out
+
+    def texts(self, node: Node, what: str) -> tuple[str, ...]:
+        items = self.doc.items(node, what) or ()
+        return tuple(t for t in (self.doc.text_of(i, what) for i in items) if t is not None)
+
+    def names(self, node: Node, what: str) -> tuple[str, ...]:
+        items = self.doc.items(node, what) or ()
+        return tuple(n for n in (self.doc.name_of(i, what) for i in items) if n is not None)
+
+    def doc_of(self, fields: dict[str, Field], what: str) -> str | None:
+        f = fields.get("doc")
+        return self.doc.text_of(f.value, f"the doc of {what}") if f is not None else None
+
+    def opt(self, fields: dict[str, Field], key: str, read: Callable[[Node, str], object], what: str, default=None):
+        f = fields.get(key)
+        return read(f.value, what) if f is not None else default
+
+    def params(self, node: Node, what: str) -> tuple[ir.Param, ...]:
+        """``{robot: Robot, part: Part}``, or a list of one-entry mappings ``[{robot: Robot}, ...]``."""
+        if isinstance(node, SequenceNode):
+            pairs: list[Field] = []
+            for item in self.doc.sequence(node, what) or ():
+                entries = self.doc.mapping(item, f"a parameter of {what}", hint="write a parameter as 'name: Type'")
+                if entries is not None and len(entries) != 1:
+                    self.doc.error(item, f"a parameter of {what} is one 'name: Type' entry")
+                    continue
+                pairs.extend(entries or ())
+        else:
+            pairs = self.doc.mapping(node, f"the parameters of {what}", hint="write parameters as {robot: Robot, part: Part}") or []
+        out = []
+        for f in pairs:
+            name = self.doc.name_of(f.key, f"a parameter of {what}")
+            type_ = self.doc.name_of(f.value, f"the type of parameter '{f.name}'")
+            if name is not None and type_ is not None:
+                out.append(ir.Param(name=name, type=type_, span=self.doc.entry_span(f)))
+        return tuple(out)
+
+    # ------------------------------------------------------------ imports and header
+    def section_imports(self, node: Node) -> None:
+        for item in self.doc.items(node, "imports") or ():
+            path = self.doc.text_of(item, "an import")
+            if path is not None:
+                self.out.imports.append((path, self.doc.span(item)))
+
+    def section_ontology(self, node: Node) -> None:
+        fields = self.doc.fields(node, "the ontology header", ("name", "doc", "units", "namespace", "version"), ("name",))
+        if not fields or "name" not in fields:
+            return
+        name_node = fields["name"].value
+        name = self.doc.name_of(name_node, "the ontology")
+        units = []
+        if "units" in fields:
+            for f in self.doc.mapping(fields["units"].value, "the units", hint="write units as {length: meter, angle: degree}") or ():
+                quantity = self.doc.name_of(f.key, "a quantity")
+                unit = self.doc.name_of(f.value, f"the unit of {f.name}")
+                if quantity is not None and unit is not None:
+                    units.append(ir.Unit(quantity=quantity, unit=unit, span=self.doc.entry_span(f)))
+        if name is None:
+            return
+        self.out.items.append(
+            ir.Ontology(
+                name=name,
+                doc=self.doc_of(fields, "the ontology"),
+                units=tuple(units),
+                namespace=self.opt(fields, "namespace", self.doc.text_of, "the namespace"),
+                version=self.opt(fields, "version", self.doc.text_of, "the version"),
+                span=self.doc.span(name_node),
+            )
+        )
+
+    # ------------------------------------------------------------ simple types
+    def section_types(self, node: Node) -> None:
+        for name, f in self.entries(node, "types"):
+            span = self.doc.span(f.key)
+            value = f.value
+            if isinstance(value, SequenceNode):
+                self._enum(name, value, None, span)
+                continue
+            if isinstance(value, ScalarNode) and not is_null(value):
+                self._restriction(name, value, None, span)
+                continue
+            fields = self.doc.fields(value, f"type '{name}'", ("is", "enum", "doc"), hint="write 'Name: decimal > 0', 'Name: [a, b]' or a mapping with 'is' or 'enum'")
+            if fields is None:
+                continue
+            doc = self.doc_of(fields, f"type '{name}'")
+            if ("is" in fields) == ("enum" in fields):
+                self.doc.error(f.key, f"type '{name}' needs either 'is' (a restriction) or 'enum' (its values)", "for example 'is: decimal > 0' or 'enum: [meter, inch]'")
+            elif "is" in fields:
+                self._restriction(name, fields["is"].value, doc, span)
+            else:
+                self._enum(name, fields["enum"].value, doc, span)
+
+    def section_enums(self, node: Node) -> None:
+        for name, f in self.entries(node, "enums"):
+            span = self.doc.span(f.key)
+            if isinstance(f.value, SequenceNode):
+                self._enum(name, f.value, None, span)
+                continue
+            fields = self.doc.fields(f.value, f"enumeration '{name}'", ("values", "doc"), ("values",), hint="write 'Name: [a, b, c]'")
+            if fields and "values" in fields:
+                self._enum(name, fields["values"].value, self.doc_of(fields, f"enumeration '{name}'"), span)
+
+    def _restriction(self, name: str, node: Node, doc: str | None, span: ir.Span) -> None:
+        parsed = self.fragment(node, "type_def", f"the restriction of type '{name}'", prefix="type T = ")
+        if isinstance(parsed, ir.SimpleType):
+            self.out.items.append(ir.SimpleType(name=name, base=parsed.base, bounds=parsed.bounds, doc=doc or parsed.doc, span=span))
+
+    def _enum(self, name: str, node: Node, doc: str | None, span: ir.Span) -> None:
+        values = self.names(node, f"a value of enumeration '{name}'")
+        self.out.items.append(ir.SimpleType(name=name, base="NMTOKEN", values=values, doc=doc, span=span))
+
+    # ------------------------------------------------------------ classes
+    def section_classes(self, node: Node) -> None:
+        for name, f in self.entries(node, "classes"):
+            what = f"class '{name}'"
+            fields = self.doc.fields(f.value, what, ("is", "abstract", "doc", "attributes"))
+            if fields is None:
+                continue
+            attrs = []
+            if "attributes" in fields:
+                for aname, af in self.entries(fields["attributes"].value, f"the attributes of {what}"):
+                    attr = self._attribute(aname, af)
+                    if attr is not None:
+                        attrs.append(attr)
+            self.out.items.append(
+                ir.Class(
+                    name=name,
+                    parent=self.opt(fields, "is", self.doc.name_of, f"the parent class of {what}"),
+                    abstract=bool(self.opt(fields, "abstract", self.doc.bool_of, f"'abstract' of {what}", False)),
+                    attributes=tuple(attrs),
+                    doc=self.doc_of(fields, what),
+                    span=self.doc.span(f.key),
+                )
+            )
+
+    def _attribute(self, name: str, f: Field) -> ir.Attribute | None:
+        what = f"attribute '{name}'"
+        spec, doc = f.value, None
+        if isinstance(spec, MappingNode) or is_null(spec):
+            fields = self.doc.fields(spec, what, ("type", "doc"), ("type",))
+            if not fields or "type" not in fields:
+                return None
+            spec, doc = fields["type"].value, self.doc_of(fields, what)
+        parsed = self.fragment(spec, "attribute", f"the type of {what}", prefix="A: ")
+        if not isinstance(parsed, ir.Attribute):
+            return None
+        return parsed.model_copy(update={"name": name, "doc": doc or parsed.doc, "span": self.doc.span(f.key)})
+
+    # ------------------------------------------------------------ predicates, relations, functions
+    def section_predicates(self, node: Node) -> None:
+        for name, f in self.entries(node, "predicates"):
+            what = f"predicate '{name}'"
+            fields = self.doc.fields(f.value, what, ("params", "doc", "holds when"))
+            if fields is None:
+                continue
+            definition = self.opt(fields, "holds when", lambda n, w: self.fragment(n, "formula", w), f"the definition of {what}")
+            self.out.items.append(
+                ir.Predicate(
+                    name=name,
+                    params=self.opt(fields, "params", self.params, what, ()),
+                    doc=self.doc_of(fields, what),
+                    definition=definition,
+                    span=self.doc.span(f.key),
+                )
+            )
+
+    def section_relations(self, node: Node) -> None:
+        for name, f in self.entries(node, "relations"):
+            what = f"relation '{name}'"
+            fields = self.doc.fields(f.value, what, ("params", "formula", "doc"), ("formula",))
+            if not fields or "formula" not in fields:
+                continue
+            formula = self.fragment(fields["formula"].value, "formula", f"the formula of {what}")
+            if formula is None:
+                continue
+            self.out.items.append(
+                ir.Relation(
+                    name=name,
+                    params=self.opt(fields, "params", self.names, f"a parameter of {what}", ()),
+                    formula=formula,
+                    doc=self.doc_of(fields, what),
+                    span=self.doc.span(f.key),
+                )
+            )
+
+    def section_functions(self, node: Node) -> None:
+        for name, f in self.entries(node, "functions"):
+            what = f"function '{name}'"
+            fields = self.doc.fields(f.value, what, ("params", "doc"))
+            if fields is None:
+                continue
+            self.out.items.append(
+                ir.Function(
+                    name=name,
+                    params=self.opt(fields, "params", self.params, what, ()),
+                    doc=self.doc_of(fields, what),
+                    span=self.doc.span(f.key),
+                )
+            )
+
+    # ------------------------------------------------------------ actions
+    def section_actions(self, node: Node) -> None:
+        keys = ("params", "doc", "requires", "effects", "robot commands", "failures")
+        for name, f in self.entries(node, "actions"):
+            what = f"action '{name}'"
+            fields = self.doc.fields(f.value, what, keys)
+            if fields is None:
+                continue
+            failures = []
+            for item in self.opt(fields, "failures", self.doc.sequence, f"the failure modes of {what}", None) or ():
+                mode = self._failure(item, what)
+                if mode is not None:
+                    failures.append(mode)
+            self.out.items.append(
+                ir.Action(
+                    name=name,
+                    params=self.opt(fields, "params", self.params, what, ()),
+                    doc=self.doc_of(fields, what),
+                    preconditions=self.opt(fields, "requires", lambda n, w: self.fragments(n, "condition", w), f"a precondition of {what}", ()),
+                    effects=self.opt(fields, "effects", lambda n, w: self.fragments(n, "effect", w), f"an effect of {what}", ()),
+                    commands=self.opt(fields, "robot commands", lambda n, w: self.fragments(n, "command_line", w), f"a robot command of {what}", ()),
+                    failures=tuple(failures),
+                    span=self.doc.span(f.key),
+                )
+            )
+
+    def _failure(self, node: Node, action: str) -> ir.FailureMode | None:
+        what = f"a failure mode of {action}"
+        keys = ("failure", "occurrence", "doc", "causes", "effects", "detected by", "contingency")
+        fields = self.doc.fields(node, what, keys, ("failure",))
+        if not fields or "failure" not in fields:
+            return None
+        description = self.doc.text_of(fields["failure"].value, f"the description of {what}")
+        effects = []
+        for item in self.opt(fields, "effects", self.doc.sequence, f"the effects of {what}", None) or ():
+            ef = self.doc.fields(item, f"an effect of {what}", ("effect", "severity"), ("effect", "severity"), hint="write '- {effect: Downtime, severity: 9}'")
+            if ef and "effect" in ef and "severity" in ef:
+                text = self.doc.text_of(ef["effect"].value, "a failure effect")
+                severity = self.doc.int_of(ef["severity"].value, "a severity")
+                if text is not None and severity is not None:
+                    effects.append(ir.FailureEffect(description=text, severity=severity, span=self.doc.span(item)))
+        if description is None:
+            return None
+        return ir.FailureMode(
+            description=description,
+            occurrence=self.opt(fields, "occurrence", lambda n, w: self.doc.decimal_of(n, w, suffix="%"), "the occurrence"),
+            causes=self.opt(fields, "causes", self.texts, "a cause", ()),
+            effects=tuple(effects),
+            detected_by=self.opt(fields, "detected by", lambda n, w: self.fragments(n, "detector", w), "a detecting predicate", ()),
+            contingency=self.opt(fields, "contingency", self.doc.name_of, "the contingency"),
+            doc=self.doc_of(fields, what),
+            span=self.doc.span(node),
+        )
+
+    # ------------------------------------------------------------ scenarios
+    def section_scenarios(self, node: Node) -> None:
+        for name, f in self.entries(node, "scenarios"):
+            what = f"scenario '{name}'"
+            fields = self.doc.fields(f.value, what, ("doc", "objects", "init", "goal", "world"))
+            if fields is None:
+                continue
+            world = []
+            if "world" in fields:
+                for iname, inf in self.entries(fields["world"].value, f"the world of {what}"):
+                    inst = self._instance(inf.value, iname, self.doc.span(inf.key), 0)
+                    if inst is not None:
+                        world.append(inst)
+            self.out.items.append(
+                ir.Scenario(
+                    name=name,
+                    doc=self.doc_of(fields, what),
+                    objects=self.opt(fields, "objects", self._objects, what, ()),
+                    init=self.opt(fields, "init", lambda n, w: self.fragments(n, "condition", w), f"an init fact of {what}", ()),
+                    goal=self.opt(fields, "goal", lambda n, w: self.fragments(n, "condition", w), f"a goal of {what}", ()),
+                    world=tuple(world),
+                    span=self.doc.span(f.key),
+                )
+            )
+
+    def _objects(self, node: Node, what: str) -> tuple[ir.ObjectDecl, ...]:
+        """``robot_1: Robot`` and ``part_a_1, part_a_2: Part`` lines, in order."""
+        out = []
+        for f in self.doc.mapping(node, f"the objects of {what}", hint="write objects as 'name: Type' lines") or ():
+            type_ = self.doc.name_of(f.value, f"the type of {f.name}")
+            if type_ is None or not isinstance(f.key.value, str):
+                continue
+            locate = self.doc.locate(f.key)
+            offset = 0
+            for part in f.key.value.split(","):
+                lead = len(part) - len(part.lstrip())
+                name = part.strip()
+                start = offset + lead
+                offset += len(part) + 1
+                if not name_pattern().fullmatch(name):
+                    self.doc.error(f.key, f"'{name}' is not a valid object name", "names are letters, digits and '_', joined by single '-'; separate several with ','")
+                    continue
+                (line, col), (end_line, end_col) = locate(start), locate(start + len(name) - 1)
+                span = ir.Span(file=self.doc.file, line=line, column=col, end_line=end_line, end_column=end_col + 1)
+                out.append(ir.ObjectDecl(name=name, type=type_, span=span))
+        return tuple(out)
+
+    def _instance(self, node: Node, name: str, span: ir.Span, depth: int) -> ir.Instance | None:
+        """A top-level world instance: ``name: Class`` or ``name: {class: Class, Attr: value, ...}``."""
+        if isinstance(node, ScalarNode) and not is_null(node):
+            cls = self.doc.name_of(node, f"the class of {name}")
+            return ir.Instance(name=name, cls=cls, span=span) if cls is not None else None
+        if not isinstance(node, MappingNode):
+            self.doc.wrong_kind(node, "a class name or a mapping with 'class:'", f"world instance '{name}'")
+            return None
+        built = self._nested(node, depth, top=name)
+        return built.model_copy(update={"name": name, "span": span}) if built is not None else None
+
+    def _nested(self, node: MappingNode, depth: int, top: str | None = None) -> ir.Instance | None:
+        what = f"world instance '{top}'" if top else "a nested instance"
+        if depth > MAX_DEPTH:
+            self.doc.error(node, f"instances are nested deeper than {MAX_DEPTH} levels", code="KD009")
+            return None
+        entries = self.doc.mapping(node, what)
+        if entries is None:
+            return None
+        cls_node = name_node = None
+        slots: list[ir.Slot] = []
+        for f in entries:
+            if f.name == "class":
+                cls_node = f.value
+            elif f.name == "name":
+                if top:
+                    self.doc.error(f.key, f"the name of {what} is its key; 'name' is only for nested instances", "an attribute called 'name' goes under 'slots:'")
+                name_node = f.value
+            elif f.name == "slots":
+                for sf in self.doc.mapping(f.value, f"the slots of {what}") or ():
+                    slots.extend(self._slot(sf, depth))
+            else:
+                slots.extend(self._slot(f, depth))
+        if cls_node is None:
+            self.doc.error(node, f"{what} needs 'class'", "a world instance names its class: 'class: PoseLocation'")
+            return None
+        cls = self.doc.name_of(cls_node, f"the class of {what}")
+        name = self.doc.name_of(name_node, f"the name of {what}") if name_node is not None and not top else ""
+        if cls is None or name is None:
+            return None
+        return ir.Instance(name=name, cls=cls, slots=tuple(slots), span=self.doc.span(cls_node))
+
+    def _slot(self, f: Field, depth: int) -> list[ir.Slot]:
+        attr = self.doc.name_of(f.key, "an attribute")
+        value = self._value(f.value, depth + 1, f"the value of {f.name}")
+        if attr is None or value is None:
+            return []
+        return [ir.Slot(attribute=attr, value=value, span=self.doc.span(f.key))]
+
+    def _value(self, node: Node, depth: int, what: str) -> ir.Value | None:
+        """A world or setting value: a quoted text, a number, true/false, a name, a list, an instance."""
+        if isinstance(node, MappingNode):
+            return self._nested(node, depth)
+        if isinstance(node, SequenceNode):
+            if depth > MAX_DEPTH:
+                self.doc.error(node, f"lists are nested deeper than {MAX_DEPTH} levels", code="KD009")
+                return None
+            items = [self._value(i, depth + 1, what) for i in self.doc.sequence(node, what) or ()]
+            return ir.ListValue(items=tuple(i for i in items if i is not None), span=self.doc.span(node))
+        if is_quoted(node):
+            return ir.String(value=node.value, span=self.doc.span(node))
+        if is_null(node):
+            self.doc.error(node, f"{what} is missing", "write a value after the ':'")
+            return None
+        if not isinstance(node, ScalarNode) or node.style:  # a block scalar (| or >) is a text
+            return ir.String(value=node.value, span=self.doc.span(node)) if isinstance(node, ScalarNode) else None
+        hint = "a text is written in quotes (\"...\"); a nested instance is a mapping with 'class:'"
+        tree, error = parse_fragment(node.value, "value", self.doc.file, locate=self.doc.locate(node))
+        value = self.ir.transform(tree) if error is None else None
+        if not isinstance(value, (ir.Number, ir.Bool, ir.Ref)):
+            self.doc.error(node, f"{what} '{node.value}' is not a number, true/false or a name", hint)
+            return None
+        return value
+
+    # ------------------------------------------------------------ use cases and settings
+    def section_usecases(self, node: Node) -> None:
+        for name, f in self.entries(node, "usecases"):
+            what = f"use case '{name}'"
+            fields = self.doc.fields(f.value, what, ("title", "doc", "actors", "scenarios", "steps"))
+            if fields is None:
+                continue
+            self.out.items.append(
+                ir.UseCase(
+                    name=name,
+                    title=self.opt(fields, "title", self.doc.text_of, f"the title of {what}"),
+                    doc=self.doc_of(fields, what),
+                    actors=self.opt(fields, "actors", self.texts, "an actor", ()),
+                    scenarios=self.opt(fields, "scenarios", self.names, "a scenario", ()),
+                    steps=self.opt(fields, "steps", self.texts, "a step", ()),
+                    span=self.doc.span(f.key),
+                )
+            )
+
+    def section_settings(self, node: Node) -> None:
+        for name, f in self.entries(node, "settings"):
+            value = self._value(f.value, 0, f"setting '{name}'")
+            if value is not None:
+                self.out.items.append(ir.Setting(name=name, value=value, span=self.doc.span(f.key)))
