@@ -29,7 +29,8 @@ from kdsl.emit.base import Emitter, format_number, register
 from kdsl.lower import features
 from kdsl.lower.pddl_names import ACTION, DOMAIN, OBJECT, PROBLEM, SYMBOL, TYPE, VARIABLE, Namer, Renaming
 
-COMMENT_WIDTH = 96
+COMMENT_WIDTH = 96  # documentation comments are wrapped at this width
+INLINE_PARAMETERS = 72  # longer parameter lists get one parameter per line, as in NIST's domain
 
 Term = Callable[[str], str]  # model name of a parameter or object → its PDDL text
 
@@ -44,7 +45,8 @@ class Declaration:
 class ActionView:
     name: str
     comment: tuple[str, ...]
-    parameters: str
+    parameters: tuple[str, ...]  # "?robot - Robot", ...
+    parameters_inline: bool  # short enough for one line
     preconditions: tuple[str, ...]
     effects: tuple[str, ...]
 
@@ -155,33 +157,34 @@ def lower(model: ir.Model) -> Lowered:
 
     renamings: list[Renaming] = []
 
-    def typed_params(params: tuple[ir.Param, ...]) -> tuple[str, Term]:
+    def typed_params(params: tuple[ir.Param, ...]) -> tuple[tuple[str, ...], Term]:
         local = Namer()
         for p in params:
             local.name(VARIABLE, p.name, p.span)
         renamings.extend(local.renamings)
-        text = " ".join(f"?{local.name(VARIABLE, p.name)} - {type_name(p.type)}" for p in params)
-        return text, lambda n: "?" + local.name(VARIABLE, n)
+        typed = tuple(f"?{local.name(VARIABLE, p.name)} - {type_name(p.type)}" for p in params)
+        return typed, lambda n: "?" + local.name(VARIABLE, n)
 
     predicates = []
     for p in model.predicates:
         symbol_name = names.name(SYMBOL, p.name, p.span)
-        text, _ = typed_params(p.params)
-        predicates.append(Declaration(f"({symbol_name}{' ' + text if text else ''})", comment(p.doc)))
+        typed, _ = typed_params(p.params)
+        predicates.append(Declaration(atom(symbol_name, list(typed)), comment(p.doc)))
     functions = []
     for f in model.functions:
         symbol_name = names.name(SYMBOL, f.name, f.span)
-        text, _ = typed_params(f.params)
-        functions.append(Declaration(f"({symbol_name}{' ' + text if text else ''})", comment(f.doc)))
+        typed, _ = typed_params(f.params)
+        functions.append(Declaration(atom(symbol_name, list(typed)), comment(f.doc)))
     actions = []
     for a in model.actions:
         action_name = names.name(ACTION, a.name, a.span)
-        text, term = typed_params(a.params)
+        typed, term = typed_params(a.params)
         actions.append(
             ActionView(
                 name=action_name,
                 comment=comment(a.doc),
-                parameters=text,
+                parameters=typed,
+                parameters_inline=len(" ".join(typed)) <= INLINE_PARAMETERS,
                 preconditions=tuple(condition(c, term, symbol) for c in a.preconditions),
                 effects=tuple(effect(e, term, symbol) for e in a.effects),
             )
@@ -214,26 +217,23 @@ def _header(model: ir.Model) -> tuple[str, ...]:
 
 
 def _type_lines(model: ir.Model, used: tuple[str, ...], classes: dict[str, ir.Class], type_name: Term) -> tuple[str, ...]:
-    """``A B - P`` per supertype, in order of each one's first subtype; the roots last.
+    """``T - P`` per type with a supertype, in declaration order; then the roots, which must
+    come last in a PDDL typed list.
 
     Types named by parameters or objects that are not classes (the semantic rules report
     them) are declared as roots, so the output stays well-formed PDDL.
     """
-    children: dict[str, list[str]] = {}
-    roots: list[str] = []
+    lines, roots = [], []
     for cls in used:
         parent = classes[cls].parent
         if parent in used:
-            children.setdefault(parent, []).append(cls)
+            lines.append(f"{type_name(cls)} - {type_name(parent)}")
         else:
             roots.append(cls)
     for t, _ in features.parameter_types(model):
         if t not in classes and t not in roots:
             roots.append(t)
-    lines = [f"{' '.join(type_name(c) for c in kids)} - {type_name(p)}" for p, kids in children.items()]
-    if roots:
-        lines.append(" ".join(type_name(r) for r in roots))
-    return tuple(lines)
+    return (*lines, *(type_name(r) for r in roots))
 
 
 def _problem(
