@@ -72,6 +72,15 @@ CODES: dict[str, str] = {
     # KD5xx: run time
     "KD501": "planning failed",
     "KD502": "database error",
+    # KD6xx: importers (documents of other tools read into a model)
+    "KD601": "XML document is not well-formed",
+    "KD602": "unknown element",
+    "KD603": "element of the wrong type",
+    "KD604": "missing required element",
+    "KD605": "dangling name reference",
+    "KD606": "invalid value in the document",
+    "KD607": "document does not fit the schema",
+    "KD608": "duplicate name in the document",
 }
 
 
