@@ -74,7 +74,8 @@ def describe(t: CommandTemplate, unit: str = "m") -> str:
         what = what.replace("Speed", "speed").replace("Accel", "acceleration")
         if f.variant.endswith("RelativeType"):
             return f"Set the {what} to {_fraction(f.value)} of the maximum."
-        return f"Set the {what} to {format_value(f.value)}."
+        per = {"TransSpeed": f" {unit}/s", "TransAccel": f" {unit}/s²"}.get(f.element, "")
+        return f"Set the {what} to {format_value(f.value)}{per}."
     if not t.fields:
         return f"{c}."
     return f"{c} with " + ", ".join(f"{f.element} {_value_text(f.value, unit)}" for f in t.fields) + "."

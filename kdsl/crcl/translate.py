@@ -137,6 +137,7 @@ class _Translator:
             if arg.name is None:
                 spec = sig.positional() if i == 0 else None
                 if spec is None:
+                    self.attempted.update(a.name for a in sig.args)  # so no "missing" for it too
                     names = ", ".join(a.name for a in sig.args) or "none"
                     self.error(
                         "KD402",
@@ -227,8 +228,8 @@ class _Translator:
     def _missing(self, cmd: ir.RobotCommand, names: list[str]) -> None:
         if self.attempted.intersection(names):
             return
-        what = names[0] if len(names) == 1 else "one of " + ", ".join(names)
-        self.error("KD402", f"'{cmd.name}' needs the argument {what}", name_span(cmd))
+        what = f"the argument {names[0]}" if len(names) == 1 else "one of the arguments " + ", ".join(names)
+        self.error("KD402", f"'{cmd.name}' needs {what}", name_span(cmd))
 
     # ------------------------------------------------------------ values
 

@@ -153,7 +153,7 @@ def _args_of(e: ElementSpec) -> list[ArgSpec]:
         return []
     if e.kind == "variant":
         out = []
-        for v in e.variants:
+        for v in sorted(e.variants, key=lambda v: v.leaf.name):  # fraction before setting
             leaf = _simple_arg(snake(v.leaf.name), v.leaf, v.xsi_type)
             bounds = REFINEMENTS.get((e.name, v.xsi_type), leaf.bounds)
             out.append(

@@ -104,6 +104,13 @@ class CrclEmitter(Emitter):
     name = "crcl"
     description = "CRCL command tables: each action's robot commands as rows of CRCL command templates"
 
+    def check(self, model: ir.Model, diags: Diagnostics) -> None:
+        # A robot command that is no valid CRCL cannot be a row; the semantic rule reports the
+        # same findings (the collector drops the duplicates), this keeps the target safe alone.
+        from kdsl.check.crcl import check_robot_commands
+
+        check_robot_commands(model, diags)
+
     def emit(self, model: ir.Model) -> dict[str, str]:
         templates = command_templates(model)
         files = {
