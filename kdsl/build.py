@@ -61,9 +61,11 @@ def compile_model(model_dir: Path, target_names: list[str] | None = None) -> Bui
     if loaded.model is None or loaded.diagnostics.has_errors:
         return result
     t0 = time.perf_counter()
-    check_model(loaded.model, result.diagnostics)
+    check_model(loaded.model, result.diagnostics, loaded.sources)
     result.timings["check"] = time.perf_counter() - t0
     selected = select_targets(target_names)
+    if result.diagnostics.has_errors:  # the targets' checks assume a model the rules accept
+        return result
     for emitter in selected.values():
         emitter.check(loaded.model, result.diagnostics)
     if result.diagnostics.has_errors:

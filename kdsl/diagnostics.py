@@ -58,6 +58,10 @@ CODES: dict[str, str] = {
     "KD118": "name is reserved",
     "KD119": "invalid failure mode",
     "KD120": "invalid setting",
+    "KD121": "name of the wrong kind",
+    "KD122": "invalid initial fact",
+    "KD123": "recursive definition",
+    "KD124": "restriction does not fit its base type",
     # KD2xx: target limits (a construct the target cannot express)
     "KD201": "construct not expressible in the target",
     # KD3xx: cross-artifact consistency (kdsl check)
@@ -125,10 +129,13 @@ class Diagnostics:
     """An ordered collection that stages append to."""
 
     items: list[Diagnostic] = field(default_factory=list)
+    _seen: set = field(default_factory=set, repr=False, compare=False)
 
     def add(self, d: Diagnostic) -> None:
-        if d not in self.items:
-            self.items.append(d)
+        if d in self._seen and d in self.items:  # a set, so that huge inputs stay linear
+            return
+        self._seen.add(d)
+        self.items.append(d)
 
     def error(self, code: str, message: str, span: Span | None = None, hint: str | None = None) -> None:
         self.add(Diagnostic(code, message, span, Severity.ERROR, hint))
@@ -163,20 +170,30 @@ class SourceCache:
 
     def __init__(self) -> None:
         self._texts: dict[str, str] = {}
+        self._lines: dict[str, list[str]] = {}
 
     def add(self, name: str, text: str) -> None:
         self._texts[name] = text
+        self._lines.pop(name, None)
 
-    def line(self, name: str, lineno: int) -> str | None:
+    def lines(self, name: str) -> list[str] | None:
+        """The file's lines (split once, so rendering many diagnostics of a big file stays fast)."""
+        lines = self._lines.get(name)
+        if lines is not None:
+            return lines
         text = self._texts.get(name)
         if text is None:
             try:
                 text = Path(name).read_text(encoding="utf-8", errors="replace")
-            except OSError:
+            except (OSError, ValueError):
                 return None
             self._texts[name] = text
-        lines = text.splitlines()
-        if 1 <= lineno <= len(lines):
+        lines = self._lines[name] = text.splitlines()
+        return lines
+
+    def line(self, name: str, lineno: int) -> str | None:
+        lines = self.lines(name)
+        if lines is not None and 1 <= lineno <= len(lines):
             return lines[lineno - 1]
         return None
 
