@@ -1,0 +1,229 @@
+"""World database stage, loading: create the schema if needed and load one scenario's world.
+
+The loader runs the very scripts ``kdsl build`` writes (``sql/<dialect>/schema.sql`` and
+``sql/<dialect>/<scenario>-world.sql``), statement by statement, and owns the transaction:
+
+* the database is inspected first: empty (the schema is created), holding this model's
+  schema (its hash in ``_kdsl_schema`` matches), or holding something else — another
+  model version, an unfinished schema, or tables kdsl did not make — which is refused
+  (KD502) unless ``replace`` asks to drop kdsl's own tables first;
+* on SQLite and PostgreSQL, DDL is transactional: schema and world go in one transaction,
+  so a failure leaves the database exactly as it was;
+* MySQL commits at every CREATE, so there the schema is created in a step of its own and,
+  if creating it or loading the world then fails, the tables this run created are dropped
+  again; the world itself is still one transaction;
+* before committing, every foreign key is verified with a query (MySQL cannot defer its
+  checks, so the rows of a reference cycle go in with checks off; this catches any
+  dangling name among them, and gives a readable message on every database).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sqlalchemy as sa
+from sqlalchemy.engine import Connection
+
+from kdsl.db.connect import Database, DbError, explain, open_database
+from kdsl.emit.sql import SqlEmitter
+from kdsl.emit.sql.statements import Statement, split
+from kdsl.emit.sql.views import VIEW_NAMES
+from kdsl.lower.relational import OBJECT_TABLE, SCHEMA_TABLE, Relational
+from kdsl.lower.world_rows import world_rows
+
+
+@dataclass
+class LoadResult:
+    url: str
+    dialect: str
+    scenario: str
+    created: bool  # the schema was created by this load
+    objects: int
+    rows: int
+
+
+@dataclass
+class _State:
+    kind: str  # empty | current | other | incomplete | foreign
+    detail: str = ""
+    names: tuple[str, ...] = ()  # tables and views found that kdsl would create
+
+
+class _Failed(Exception):
+    def __init__(self, script: str, statement: Statement, error: BaseException) -> None:
+        self.script, self.statement, self.error = script, statement, error
+
+
+def load_world(
+    rel: Relational, files: dict[str, str], scenario: str, url: str, replace: bool = False
+) -> LoadResult:
+    """Load ``scenario`` into the database at ``url``; raises DbError, leaving it unchanged."""
+    db = open_database(url)
+    d = db.dialect
+    schema_path, world_path = f"sql/{d.name}/schema.sql", f"sql/{d.name}/{scenario}-world.sql"
+    schema_text, world_text = files[schema_path], files[world_path]
+    schema = [s for s in split(schema_text, d) if not s.framing]
+    world = [s for s in split(world_text, d) if not s.framing]
+    want = SqlEmitter().schema(rel, d).hash
+    try:
+        with db.engine.connect() as conn:
+            state = _inspect(conn, rel, want)
+            conn.rollback()
+            if state.kind == "foreign":
+                raise DbError(
+                    f"the database {db.shown} already has tables or views named like this model's "
+                    f"({', '.join(state.names[:6])}{', ...' if len(state.names) > 6 else ''}), not made by kdsl",
+                    hint="load into another database (or PostgreSQL schema); kdsl never drops tables it did not create",
+                )
+            if state.kind in ("other", "incomplete") and not replace:
+                raise DbError(
+                    f"the database {db.shown} holds {state.detail}",
+                    hint="load into a fresh database, or pass --replace to drop kdsl's tables (and their data) first",
+                )
+            drop = state.kind in ("other", "incomplete")
+            created = state.kind != "current"
+            if d.transactional_ddl:
+                _in_one_transaction(conn, db, rel, schema if created else [], world, drop, (schema_path, world_path))
+            else:
+                _in_steps(conn, db, rel, schema if created else [], world, drop, (schema_path, world_path))
+    except _Failed as f:
+        raise DbError(
+            f"loading scenario {scenario} into {db.shown} failed at line {f.statement.line} of {f.script}: "
+            f"{_first_line(f.error)}",
+            hint="the database is unchanged",
+        ) from None
+    except DbError:
+        raise
+    except (sa.exc.SQLAlchemyError, db.dbapi_error) as e:
+        raise explain(db, e) from None
+    finally:
+        db.engine.dispose()
+    w = world_rows(rel, next(s for s in rel.model.scenarios if s.name == scenario))
+    return LoadResult(db.shown, d.name, scenario, created, w.objects, len(w.rows))
+
+
+def _in_one_transaction(conn, db, rel, schema, world, drop, paths) -> None:  # type: ignore[no-untyped-def]
+    with conn.begin():
+        if drop:
+            _drop(conn, db, rel)
+        _run(conn, db, schema, paths[0])
+        _run(conn, db, world, paths[1])
+        _verify(conn, db, rel, paths[1])
+
+
+def _in_steps(conn, db, rel, schema, world, drop, paths) -> None:  # type: ignore[no-untyped-def]
+    """MySQL: DDL commits, so the schema is its own step, undone by hand if anything fails."""
+    if drop:
+        _drop(conn, db, rel)
+        conn.commit()
+    if schema:
+        try:
+            _run(conn, db, schema, paths[0])
+            conn.commit()
+        except BaseException:
+            conn.rollback()
+            _undo(conn, db, rel)
+            raise
+    try:
+        with conn.begin():
+            _run(conn, db, world, paths[1])
+            _verify(conn, db, rel, paths[1])
+    except BaseException:
+        if schema:  # this run created the schema: take it away again
+            _undo(conn, db, rel)
+        raise
+
+
+def _undo(conn: Connection, db: Database, rel: Relational) -> None:
+    if conn.in_transaction():
+        conn.rollback()
+    _drop(conn, db, rel, current_only=True)
+    conn.commit()
+
+
+def _run(conn: Connection, db: Database, statements: list[Statement], script: str) -> None:
+    # The DB-API cursor, without parameters: no driver reads '%' in a literal as a placeholder.
+    cursor = conn.connection.cursor()
+    try:
+        for s in statements:
+            try:
+                cursor.execute(s.text)
+            except db.dbapi_error as e:
+                raise _Failed(script, s, e) from None
+    finally:
+        cursor.close()
+
+
+def _verify(conn: Connection, db: Database, rel: Relational, script: str) -> None:
+    """Every foreign-key value names a row of its target (MySQL loads cycles unchecked)."""
+    q = db.dialect.ident
+    for fk in rel.foreign_keys:
+        sql = (
+            f"SELECT c.{q(fk.column)} FROM {q(fk.table)} c WHERE c.{q(fk.column)} IS NOT NULL AND NOT EXISTS "
+            f"(SELECT 1 FROM {q(fk.target)} t WHERE t.{q(fk.target_column)} = c.{q(fk.column)})"
+        )
+        dangling = conn.exec_driver_sql(sql).first()
+        if dangling is not None:
+            raise _Failed(
+                script,
+                Statement(sql, 0),
+                DbError(f"{fk.table}.{fk.column} names '{dangling[0]}', which is not a {fk.target}"),
+            )
+
+
+def _drop(conn: Connection, db: Database, rel: Relational, current_only: bool = False) -> None:
+    """Drop kdsl's views and tables: those the database lists in _kdsl_object, and this model's."""
+    d = db.dialect
+    names = [(t.name, "table") for t in rel.all_tables] + [(v, "view") for v in VIEW_NAMES]
+    if not current_only:
+        present = set(sa.inspect(conn).get_table_names())
+        if OBJECT_TABLE in present:
+            listed = conn.exec_driver_sql(f"SELECT {d.ident('name')}, {d.ident('kind')} FROM {d.ident(OBJECT_TABLE)}")
+            names = [(n, k) for n, k in listed] + names
+    views = [n for n, k in names if k == "view"]
+    tables = [n for n, k in names if k == "table"]
+    for s in d.defer_on:
+        conn.exec_driver_sql(s)
+    for v in _unique(reversed(views)):
+        conn.exec_driver_sql(f"DROP VIEW IF EXISTS {d.ident(v)}")
+    for t in _unique(reversed(tables)):
+        conn.exec_driver_sql(d.drop_table.format(name=d.ident(t)))
+    for s in d.defer_off:
+        conn.exec_driver_sql(s)
+
+
+def _inspect(conn: Connection, rel: Relational, want: str) -> _State:
+    insp = sa.inspect(conn)
+    present = set(insp.get_table_names()) | set(insp.get_view_names())
+    if SCHEMA_TABLE in present:
+        q = conn.dialect.identifier_preparer.quote
+        rows = conn.exec_driver_sql(f"SELECT {q('schema_hash')}, {q('model')} FROM {q(SCHEMA_TABLE)}").fetchall()
+        if not rows:
+            return _State("incomplete", "an unfinished kdsl schema (its creation was interrupted)")
+        if any(h == want for h, _ in rows):
+            return _State("current")
+        h, m = rows[0]
+        return _State("other", f"the schema of another version of model '{m}' (schema {h[:12]}; this model's is {want[:12]})")
+    ours = {n.lower() for n in [t.name for t in rel.all_tables] + list(VIEW_NAMES)}
+    clash = tuple(sorted(n for n in present if n.lower() in ours))
+    if clash:
+        return _State("foreign", names=clash)
+    return _State("empty")
+
+
+def _unique(names) -> list[str]:  # type: ignore[no-untyped-def]
+    seen: set[str] = set()
+    out = []
+    for n in names:
+        if n not in seen:
+            seen.add(n)
+            out.append(n)
+    return out
+
+
+def _first_line(e: BaseException) -> str:
+    text = str(getattr(e, "message", None) or e).strip()
+    return text.splitlines()[0] if text else type(e).__name__
+
+
+__all__ = ["DbError", "LoadResult", "load_world"]

@@ -1,0 +1,510 @@
+"""Lowering for SQL: the class model as relational tables, one lowering for every dialect.
+
+The scheme is NIST's (``PDDLplans/kittingInstances.owlCreateTable.sql``), made portable and
+strict (docs/sql.md lists where kdsl follows NIST and where it deviates):
+
+* each class ``C`` — abstract or not — becomes a table ``C`` keyed by ``_NAME`` (class-table
+  inheritance): an object has one row in the table of its class and one in each ancestor's,
+  all with the same ``_NAME``; a subclass table's ``_NAME`` is a foreign key to its parent's,
+  and the root table of a hierarchy records the object's concrete class in ``_CLASS``;
+* a single-valued attribute ``a`` declared by ``C`` becomes the column ``hasC_a`` (NIST's OWL
+  property name): a value column for a simple type, a foreign key to the target class's
+  ``_NAME`` for a class type (a ``ref`` or a contained object, which has rows of its own);
+* a many-valued attribute becomes the link table ``hasC_a(_OWNER, _POSITION, _VALUE)``;
+* a required single-valued attribute is ``NOT NULL``; restrictions (``decimal > 0``) and the
+  bounds of built-ins (``positiveInteger``) are ``CHECK`` constraints, enumerations are
+  ``CHECK (... IN (...))``.
+
+Column types here are logical (``name``, ``token``, ``text``, ``real``, ``integer``,
+``bigint``, ``boolean``); each dialect maps them (kdsl/emit/sql/dialects.py).
+
+Other stages add tables of their own through :func:`table_provider` (for example a CRCL
+command-template table): a provider maps the model to extra :class:`Table` values, with
+static rows, which the SQL emitter lays out after the class tables.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass, field
+from decimal import Decimal
+from functools import cached_property
+from typing import Callable, Literal, Sequence
+
+from kdsl import ir
+
+KEY = "_NAME"
+CLASS_COLUMN = "_CLASS"
+OWNER, POSITION, VALUE = "_OWNER", "_POSITION", "_VALUE"
+MAX_IDENTIFIER = 63  # PostgreSQL's NAMEDATALEN - 1; MySQL allows 64, SQLite any length
+
+# kdsl's own bookkeeping tables (the schema version marker, the objects it created, the
+# scenario loaded); model names may not start with this prefix (see check_names).
+META_PREFIX = "_kdsl"
+SCHEMA_TABLE, OBJECT_TABLE, WORLD_TABLE = "_kdsl_schema", "_kdsl_object", "_kdsl_world"
+
+LogicalType = Literal["name", "token", "text", "real", "integer", "bigint", "boolean"]
+
+# XSD built-ins a model attribute may use (XML Schema Part 2, §3.2-3.3): the logical column type
+# and the bounds the type itself implies (so positiveInteger gets CHECK (x >= 1)).
+_INT32 = ((">=", -(2**31)), ("<=", 2**31 - 1))
+BUILTINS: dict[str, tuple[LogicalType, tuple[tuple[str, int], ...]]] = {
+    "decimal": ("real", ()),
+    "double": ("real", ()),
+    "float": ("real", ()),
+    "integer": ("bigint", ()),
+    "long": ("bigint", ()),
+    "int": ("integer", _INT32),
+    "short": ("integer", ((">=", -32768), ("<=", 32767))),
+    "byte": ("integer", ((">=", -128), ("<=", 127))),
+    "nonNegativeInteger": ("bigint", ((">=", 0),)),
+    "positiveInteger": ("bigint", ((">=", 1),)),
+    "nonPositiveInteger": ("bigint", (("<=", 0),)),
+    "negativeInteger": ("bigint", (("<=", -1),)),
+    "unsignedLong": ("bigint", ((">=", 0),)),
+    "unsignedInt": ("bigint", ((">=", 0), ("<=", 2**32 - 1))),
+    "unsignedShort": ("integer", ((">=", 0), ("<=", 65535))),
+    "unsignedByte": ("integer", ((">=", 0), ("<=", 255))),
+    "boolean": ("boolean", ()),
+    "string": ("text", ()),
+    "normalizedString": ("text", ()),
+    "token": ("text", ()),
+    "hexBinary": ("text", ()),
+    "base64Binary": ("text", ()),
+    **{
+        n: ("token", ())
+        for n in (
+            "NMTOKEN", "NMTOKENS", "Name", "NCName", "ID", "IDREF", "language", "anyURI", "QName",
+            "dateTime", "date", "time", "duration", "gYear", "gYearMonth", "gMonth", "gMonthDay", "gDay",
+        )
+    },
+}  # fmt: skip
+
+
+@dataclass(frozen=True)
+class Check:
+    """A CHECK on one column: bounds ``(op, value)`` joined by AND, or a set of allowed values."""
+
+    column: str
+    bounds: tuple[tuple[str, Decimal], ...] = ()
+    values: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class Column:
+    name: str
+    type: LogicalType
+    nullable: bool = True
+    references: str | None = None  # the table whose key (``_NAME``) this column holds
+    doc: str | None = None
+    target_column: str = KEY
+
+
+@dataclass(frozen=True)
+class Table:
+    """A table in creation order; ``rows`` are static data (extra tables), not world data."""
+
+    name: str
+    kind: Literal["class", "link", "extra", "meta"]
+    columns: tuple[Column, ...]
+    primary_key: tuple[str, ...]
+    checks: tuple[Check, ...] = ()
+    doc: str | None = None
+    cls: str | None = None  # the class (class table) or the owner class (link table)
+    attribute: str | None = None  # link tables: the attribute
+    span: ir.Span | None = None
+    rows: tuple[tuple[object, ...], ...] = ()  # values in column order: None, str, bool, int, Decimal
+
+    def column(self, name: str) -> Column | None:
+        for c in self.columns:
+            if c.name == name:
+                return c
+        return None
+
+
+@dataclass(frozen=True)
+class ForeignKey:
+    table: str
+    column: str
+    target: str  # the referenced table
+    target_column: str = KEY
+
+    @property
+    def name(self) -> str:
+        return constraint_name("fk", self.table, self.column)
+
+
+@dataclass(frozen=True)
+class Slot:
+    """Where a class's attribute lives: a column of a class table, or a link table."""
+
+    attribute: ir.Attribute
+    owner: str  # the declaring class
+    table: str
+    column: str | None  # None for a link table
+    target: str | None  # the class whose _NAME the value is, for class-typed attributes
+
+    @property
+    def many(self) -> bool:
+        return self.column is None
+
+
+# ------------------------------------------------------------------ names
+
+
+def column_name(cls: str, attribute: str) -> str:
+    """NIST's OWL property name ``has<Class>_<Attribute>``: the column, or the link table."""
+    return f"has{cls}_{attribute}"
+
+
+def constraint_name(kind: str, table: str, column: str) -> str:
+    """``fk_T_c`` / ``ck_T_c``, shortened with a hash to fit every dialect's identifier limit.
+
+    MySQL wants foreign-key and check names unique in the database, which ``(table, column)``
+    gives; the hash keeps two long names that share a prefix apart.
+    """
+    name = f"{kind}_{table}_{column}"
+    if len(name) <= MAX_IDENTIFIER:
+        return name
+    digest = hashlib.sha1(name.encode("utf-8")).hexdigest()[:8]
+    return f"{name[: MAX_IDENTIFIER - 9]}_{digest}"
+
+
+# ------------------------------------------------------------------ the lowering
+
+
+TableProvider = Callable[[ir.Model], Sequence[Table]]
+_PROVIDERS: list[TableProvider] = []
+
+
+def table_provider(fn: TableProvider) -> TableProvider:
+    """Register a function that contributes extra tables (with static rows) to the SQL output."""
+    if fn not in _PROVIDERS:
+        _PROVIDERS.append(fn)
+    return fn
+
+
+class Relational:
+    """The relational view of a model; safe on models with unknown names or cycles."""
+
+    def __init__(self, model: ir.Model) -> None:
+        self.model = model
+        self.classes: dict[str, ir.Class] = {}
+        for c in model.classes:
+            self.classes.setdefault(c.name, c)
+        self.types: dict[str, ir.SimpleType] = {}
+        for t in model.types:
+            self.types.setdefault(t.name, t)
+
+    # ------------------------------------------------------------ hierarchy
+    def ancestors(self, name: str) -> list[str]:
+        """``name`` and its superclasses, nearest first; stops at unknown names and cycles."""
+        chain: list[str] = []
+        current: str | None = name
+        while current is not None and current in self.classes and current not in chain:
+            chain.append(current)
+            current = self.classes[current].parent
+        return chain
+
+    def chain(self, name: str) -> list[str]:
+        """The tables an object of class ``name`` has rows in, root first."""
+        return list(reversed(self.ancestors(name)))
+
+    def parent(self, name: str) -> str | None:
+        chain = self.ancestors(name)
+        return chain[1] if len(chain) > 1 else None
+
+    def concrete_below(self, name: str) -> list[str]:
+        return [c for c, k in self.classes.items() if not k.abstract and name in self.ancestors(c)]
+
+    @cached_property
+    def class_order(self) -> list[str]:
+        """Classes in hierarchy pre-order: each root in declaration order, then its subclasses."""
+        children: dict[str | None, list[str]] = {}
+        for c in self.classes:
+            children.setdefault(self.parent(c), []).append(c)
+        out: list[str] = []
+        stack = list(reversed(children.get(None, [])))
+        while stack:
+            c = stack.pop()
+            if c in out:
+                continue
+            out.append(c)
+            stack.extend(reversed(children.get(c, [])))
+        # classes in an inheritance cycle have no root; keep them, in declaration order
+        return out + [c for c in self.classes if c not in out]
+
+    # ------------------------------------------------------------ attribute types
+    def target(self, attribute: ir.Attribute) -> str | None:
+        return attribute.type if attribute.type in self.classes else None
+
+    def simple(self, type_name: str) -> tuple[LogicalType, tuple[tuple[str, Decimal], ...], tuple[str, ...]]:
+        """Logical type, bounds and enumeration values of a simple type or built-in."""
+        bounds: list[tuple[str, Decimal]] = []
+        seen: set[str] = set()
+        name = type_name
+        while name in self.types and name not in seen:
+            seen.add(name)
+            t = self.types[name]
+            if t.is_enum:
+                return "token", (), t.values
+            bounds.extend((b.op, b.value) for b in t.bounds)
+            name = t.base
+        logical, implied = BUILTINS.get(name, ("text", ()))
+        return logical, tuple(bounds) + tuple((op, Decimal(v)) for op, v in implied), ()
+
+    # ------------------------------------------------------------ where attributes live
+    def slot(self, owner: str, attribute: ir.Attribute) -> Slot:
+        name = column_name(owner, attribute.name)
+        target = self.target(attribute)
+        if attribute.many:
+            return Slot(attribute, owner, name, None, target)
+        return Slot(attribute, owner, owner, name, target)
+
+    def find_slot(self, cls: str, attribute: str) -> Slot | None:
+        """The slot of attribute ``attribute`` of an object of class ``cls`` (nearest class first)."""
+        for c in self.ancestors(cls):
+            for a in self.classes[c].attributes:
+                if a.name == attribute:
+                    return self.slot(c, a)
+        return None
+
+    # ------------------------------------------------------------ tables
+    @cached_property
+    def tables(self) -> list[Table]:
+        """Every table in creation order: class tables (each followed by its link tables), extras."""
+        out: list[Table] = []
+        for c in self.class_order:
+            out.append(self._class_table(c))
+            out.extend(self._link_table(c, a) for a in self.classes[c].attributes if a.many)
+        out.extend(self.extra_tables)
+        return out
+
+    @cached_property
+    def extra_tables(self) -> list[Table]:
+        extra = [t for provider in _PROVIDERS for t in provider(self.model)]
+        return sorted(extra, key=lambda t: t.name)
+
+    @cached_property
+    def all_tables(self) -> list[Table]:
+        """kdsl's bookkeeping tables first (so an interrupted creation is recognisable), then the rest."""
+        return meta_tables() + self.tables
+
+    @cached_property
+    def table_map(self) -> dict[str, Table]:
+        out: dict[str, Table] = {}
+        for t in self.all_tables:
+            out.setdefault(t.name, t)
+        return out
+
+    def _value_column(self, name: str, attribute: ir.Attribute, nullable: bool) -> tuple[Column, Check | None]:
+        target = self.target(attribute)
+        if target is not None:
+            return Column(name, "name", nullable, references=target, doc=attribute.doc), None
+        logical, bounds, values = self.simple(attribute.type)
+        check = Check(name, bounds, values) if bounds or values else None
+        return Column(name, logical, nullable, doc=attribute.doc), check
+
+    def _class_table(self, cls: str) -> Table:
+        c = self.classes[cls]
+        parent = self.parent(cls)
+        columns = [Column(KEY, "name", False, references=parent)]
+        checks: list[Check] = []
+        if parent is None:
+            columns.append(Column(CLASS_COLUMN, "name", False))
+            concrete = tuple(self.concrete_below(cls))
+            if concrete:
+                checks.append(Check(CLASS_COLUMN, values=concrete))
+        for a in c.attributes:
+            if a.many:
+                continue
+            col, check = self._value_column(column_name(cls, a.name), a, nullable=not a.required)
+            columns.append(col)
+            if check is not None:
+                checks.append(check)
+        return Table(cls, "class", tuple(columns), (KEY,), tuple(checks), c.doc, cls, None, c.span)
+
+    def _link_table(self, cls: str, a: ir.Attribute) -> Table:
+        value, check = self._value_column(VALUE, a, nullable=False)
+        position_bounds: list[tuple[str, Decimal]] = [(">=", Decimal(1))]
+        if a.max is not None:
+            position_bounds.append(("<=", Decimal(a.max)))
+        checks = [Check(POSITION, tuple(position_bounds))] + ([check] if check else [])
+        columns = (Column(OWNER, "name", False, references=cls), Column(POSITION, "integer", False), value)
+        return Table(column_name(cls, a.name), "link", columns, (OWNER, POSITION), tuple(checks), a.doc, cls, a.name, a.span)
+
+    @cached_property
+    def foreign_keys(self) -> list[ForeignKey]:
+        return [
+            ForeignKey(t.name, c.name, c.references, c.target_column)
+            for t in self.all_tables
+            for c in t.columns
+            if c.references is not None and c.references in self.table_map
+        ]
+
+
+def meta_tables() -> list[Table]:
+    """The schema version marker, the list of objects kdsl created, and the loaded scenario.
+
+    A world script inserts its schema hash into ``_kdsl_world``, a foreign key to
+    ``_kdsl_schema``: run against a schema of another model version, it fails at once.
+    """
+    return [
+        Table(
+            SCHEMA_TABLE,
+            "meta",
+            (Column("schema_hash", "name", False), Column("model", "text", False)),
+            ("schema_hash",),
+            doc="The version of this schema: the SHA-256 of its statements, and the model it was made from.",
+        ),
+        Table(
+            OBJECT_TABLE,
+            "meta",
+            (Column("position", "integer", False), Column("name", "name", False), Column("kind", "token", False)),
+            ("position",),
+            (Check("kind", values=("table", "view")),),
+            doc="The tables and views kdsl created, in creation order (kdsl db load --replace drops them).",
+        ),
+        Table(
+            WORLD_TABLE,
+            "meta",
+            (
+                Column("scenario", "name", False),
+                Column("schema_hash", "name", False, references=SCHEMA_TABLE, target_column="schema_hash"),
+            ),
+            ("scenario",),
+            doc="The scenario whose world the tables hold.",
+        ),
+    ]
+
+
+def lower(model: ir.Model) -> Relational:
+    return Relational(model)
+
+
+@dataclass(frozen=True)
+class NameClash:
+    """Two names the databases cannot tell apart, or a name too long for them."""
+
+    message: str
+    span: ir.Span | None
+    code: str = "KD304"
+    hint: str | None = None
+
+
+def check_names(rel: Relational, reserved: Sequence[str] = ()) -> list[NameClash]:
+    """Names SQL cannot keep apart: SQLite and MySQL compare identifiers without case, and
+    PostgreSQL cuts them at 63 characters. ``reserved`` are further table or view names."""
+    found: list[NameClash] = []
+    seen: dict[str, Table] = {}
+    for name in reserved:
+        seen[name.lower()] = Table(name, "extra", (), ())
+    for t in rel.tables:
+        key = t.name.lower()
+        if len(t.name) > MAX_IDENTIFIER:
+            found.append(
+                NameClash(
+                    f"the SQL table name '{t.name}' is longer than {MAX_IDENTIFIER} characters",
+                    t.span,
+                    "KD201",
+                    "PostgreSQL cuts names at 63 characters; shorten the class or attribute name",
+                )
+            )
+        if key.startswith(META_PREFIX) and t.kind != "extra":
+            found.append(NameClash(f"the SQL table name '{t.name}' is reserved for kdsl's own tables", t.span))
+        elif key in seen:
+            other = seen[key]
+            what = "kdsl's own table" if other.span is None and other.kind == "extra" else f"the table '{other.name}'"
+            found.append(
+                NameClash(
+                    f"the SQL table '{t.name}' clashes with {what}",
+                    t.span,
+                    hint="SQL compares names without case; rename one of them",
+                )
+            )
+        else:
+            seen[key] = t
+        cols: dict[str, str] = {}
+        for c in t.columns:
+            if len(c.name) > MAX_IDENTIFIER:
+                found.append(
+                    NameClash(
+                        f"the SQL column name '{c.name}' of table '{t.name}' is longer than {MAX_IDENTIFIER} characters",
+                        _attribute_span(rel, t, c) or t.span,
+                        "KD201",
+                        "PostgreSQL cuts names at 63 characters; shorten the class or attribute name",
+                    )
+                )
+            if c.name.lower() in cols:
+                found.append(
+                    NameClash(
+                        f"the SQL columns '{cols[c.name.lower()]}' and '{c.name}' of table '{t.name}' differ only in case",
+                        _attribute_span(rel, t, c) or t.span,
+                        hint="SQLite and MySQL compare names without case; rename one of the attributes",
+                    )
+                )
+            cols.setdefault(c.name.lower(), c.name)
+    return found
+
+
+def _attribute_span(rel: Relational, table: Table, column: Column) -> ir.Span | None:
+    if table.kind != "class" or table.cls is None:
+        return None
+    for a in rel.classes[table.cls].attributes:
+        if column_name(table.cls, a.name) == column.name:
+            return a.span
+    return None
+
+
+@dataclass(frozen=True)
+class PoseNames:
+    """The classes and columns of NIST's pose convention (kitting.xsd element names)."""
+
+    solid: Slot  # SolidObject.PrimaryLocation
+    ref: Slot  # PhysicalLocation.RefObjectName
+    point: Slot  # PoseLocation.Point
+    x_axis: Slot
+    z_axis: Slot
+    xyz: tuple[Slot, Slot, Slot]  # Point.X, .Y, .Z
+    x_ijk: tuple[Slot, Slot, Slot]  # Vector.I, .J, .K
+    z_ijk: tuple[Slot, Slot, Slot]
+
+
+def pose_names(rel: Relational) -> PoseNames | None:
+    """Find NIST's pose convention in the model, or None when the model does not follow it.
+
+    An object's ``PrimaryLocation`` (a class-typed attribute) is a location whose
+    ``RefObjectName`` names the reference object; a location with ``Point``, ``XAxis`` and
+    ``ZAxis`` is a pose (Point: X, Y, Z; axes: I, J, K).
+    """
+
+    def declared(name: str, *, below: str | None = None) -> Slot | None:
+        for c in rel.class_order:
+            if below is not None and below not in rel.ancestors(c) and c not in rel.ancestors(below):
+                continue
+            for a in rel.classes[c].attributes:
+                if a.name == name and not a.many:
+                    return rel.slot(c, a)
+        return None
+
+    solid = declared("PrimaryLocation")
+    if solid is None or solid.target is None:
+        return None
+    location = solid.target
+    ref = declared("RefObjectName", below=location)
+    point, x_axis, z_axis = (declared(n, below=location) for n in ("Point", "XAxis", "ZAxis"))
+    if ref is None or ref.target is None or point is None or x_axis is None or z_axis is None:
+        return None
+    if point.target is None or x_axis.target is None or z_axis.target is None:
+        return None
+    if not (point.owner == x_axis.owner == z_axis.owner):
+        return None
+    xyz = tuple(rel.find_slot(point.target, n) for n in ("X", "Y", "Z"))
+    x_ijk = tuple(rel.find_slot(x_axis.target, n) for n in ("I", "J", "K"))
+    z_ijk = tuple(rel.find_slot(z_axis.target, n) for n in ("I", "J", "K"))
+    for group in (xyz, x_ijk, z_ijk):
+        if any(s is None or s.many or s.target is not None for s in group):
+            return None
+        if len({s.table for s in group}) != 1:  # type: ignore[union-attr]
+            return None
+    return PoseNames(solid, ref, point, x_axis, z_axis, xyz, x_ijk, z_ijk)  # type: ignore[arg-type]
