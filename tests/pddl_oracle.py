@@ -14,17 +14,33 @@ import pddl
 import pytest
 from pddl.logic.base import And
 
-from kdsl.build import compile_model
+from kdsl.diagnostics import Diagnostics, render_all
+from kdsl.emit.pddl import PddlEmitter
+from kdsl.frontend.loader import load_model
 from tests.conftest import KITTING
+
+
+def pddl_files(model_dir: Path) -> dict[str, str]:
+    """The PDDL target's files for a model: front end, the target's check, emit.
+
+    The other targets' checks and the semantic rules are left out, so these tests follow the
+    PDDL emitter and the model; the full ``kdsl build`` is tested for determinism.
+    """
+    loaded = load_model(model_dir)
+    assert loaded.model is not None and not loaded.diagnostics.has_errors, render_all(loaded.diagnostics.errors)
+    diags = Diagnostics()
+    emitter = PddlEmitter()
+    emitter.check(loaded.model, diags)
+    assert not diags.has_errors, render_all(diags.errors, loaded.sources)
+    return emitter.emit(loaded.model)
 
 
 @pytest.fixture(scope="module")
 def kitting_pddl(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    """The kitting model's PDDL files, built in memory and written to a temporary folder."""
-    result = compile_model(KITTING, ["pddl"])
-    assert result.ok, [d.message for d in result.diagnostics.errors]
+    """The kitting model's PDDL files, written to a temporary folder."""
+    files = pddl_files(KITTING)
     out = tmp_path_factory.mktemp("kitting")
-    for rel, text in result.files.items():
+    for rel, text in files.items():
         (out / rel).parent.mkdir(parents=True, exist_ok=True)
         (out / rel).write_text(text, encoding="utf-8")
     return out / "pddl"

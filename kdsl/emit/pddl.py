@@ -289,4 +289,4 @@ class PddlEmitter(Emitter):
     def check(self, model: ir.Model, diags: Diagnostics) -> None:
         from kdsl.emit.pddl_check import check_pddl
 
-        check_pddl(model, lower(model), diags)
+        check_pddl(model, lower(model).renamings, diags)

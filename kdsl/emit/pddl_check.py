@@ -1,7 +1,9 @@
 """Emitter stage, PDDL target: what the model says that PDDL cannot, reported at its source span.
 
-Errors stop the build before any output; warnings say what the PDDL files do differently
-from the model (a name written otherwise, a fact left out).
+Runs on a model the semantic rules accept (value-typed parameters, init facts that are not
+``f(objects) = number`` and the like are theirs: KD121, KD122). What is left is PDDL's own:
+errors stop the build before any output; warnings say where the PDDL files differ from the
+model (a name written otherwise, a number some readers cannot read).
 """
 
 from __future__ import annotations
@@ -9,7 +11,6 @@ from __future__ import annotations
 from kdsl import ir
 from kdsl.diagnostics import Diagnostics
 from kdsl.emit.base import format_number
-from kdsl.lower import features
 from kdsl.lower.pddl_names import Renaming
 
 _WHAT = {
@@ -23,67 +24,45 @@ _WHAT = {
 }
 
 
-def check_pddl(model: ir.Model, lowered, diags: Diagnostics) -> None:
-    """Report value-typed parameters and objects, init facts PDDL cannot state, renamed names."""
-    _value_types(model, diags)
+def check_pddl(model: ir.Model, renamings: list[Renaming], diags: Diagnostics) -> None:
+    for a in model.actions:
+        _numeric_effects(a, diags)
     for s in model.scenarios:
-        _initial_state(s, diags)
-    for r in lowered.renamings:
+        _initial_values(s, diags)
+    for r in renamings:
         _renaming(r, diags)
 
 
-def _value_types(model: ir.Model, diags: Diagnostics) -> None:
-    values = features.value_types(model)
-    hint = "PDDL parameters and objects range over objects: give it a class; numbers belong in functions"
-    for group, what in ((model.predicates, "predicate"), (model.functions, "function"), (model.actions, "action")):
-        for owner in group:
-            for p in owner.params:
-                if p.type in values:
-                    diags.error(
-                        "KD201",
-                        f"parameter '{p.name}' of {what} '{owner.name}' has the value type '{p.type}', "
-                        "which PDDL cannot express",
-                        p.span,
-                        hint,
-                    )
-    for s in model.scenarios:
-        for o in s.objects:
-            if o.type in values:
-                diags.error(
-                    "KD201",
-                    f"object '{o.name}' of scenario '{s.name}' has the value type '{o.type}', which PDDL cannot express",
-                    o.span,
-                    hint,
-                )
-
-
-def _initial_state(s: ir.Scenario, diags: Diagnostics) -> None:
-    from kdsl.emit.pddl import init_value
-
-    for c in s.init:
-        if isinstance(c, ir.Literal) and c.negated:
-            diags.warning(
+def _numeric_effects(a: ir.Action, diags: Diagnostics) -> None:
+    """An ``assign`` and another change of the same value in one action: PDDL 2.1 (Fox & Long
+    2003, §5.3) admits several effects on one fluent only when they commute, and
+    unified-planning's reader rejects the action."""
+    seen: dict[tuple[str, tuple[str, ...]], ir.NumericEffect] = {}
+    for e in a.effects:
+        if not isinstance(e, ir.NumericEffect):
+            continue
+        key = (e.target.function, e.target.args)
+        first = seen.setdefault(key, e)
+        if first is not e and "assign" in (first.op, e.op):
+            diags.error(
                 "KD201",
-                f"'not {c.predicate}(...)' in the init of scenario '{s.name}' is left out of the PDDL problem",
-                c.span,
-                "PDDL's initial state is closed-world: every fact it does not list is false",
+                f"action '{a.name}' changes {e.target.function}({', '.join(e.target.args)}) twice, once by "
+                "'assign'; PDDL leaves the result undefined",
+                e.span,
+                "keep one effect on the value: an 'assign' of the final expression",
             )
-        elif isinstance(c, ir.Comparison) and (value := init_value(c)) is not None and value[1].value < 0:
+
+
+def _initial_values(s: ir.Scenario, diags: Diagnostics) -> None:
+    for c in s.init:
+        if isinstance(c, ir.Comparison) and isinstance(c.right, ir.Number) and c.right.value < 0:
             diags.warning(
                 "KD201",
-                f"a negative initial value in scenario '{s.name}' is written '{format_number(value[1].value)}', which "
-                "planners read but strict PDDL readers do not",
+                f"the negative initial value in scenario '{s.name}' is written '{format_number(c.right.value)}', "
+                "which planners read but strict PDDL readers do not",
                 c.span,
                 "PDDL 3.1's grammar has unsigned numbers only; shift the function's range if the "
                 "problem must be read by strict tools (such as the pddl package)",
-            )
-        elif isinstance(c, ir.Comparison) and init_value(c) is None:
-            diags.error(
-                "KD201",
-                f"the init of scenario '{s.name}' compares with '{c.op}'; a PDDL initial state can only give "
-                "a function a number",
-                c.span,
-                "write it as 'function(objects) = number'; conditions on numbers belong in the goal",
             )
 
 

@@ -14,12 +14,6 @@ from typing import Iterable, Iterator
 
 from kdsl import ir
 
-# The built-in value types of the language (docs/language.md, "Simple types"): values, not objects.
-BUILTIN_VALUE_TYPES = frozenset(
-    "decimal integer double float string boolean dateTime positiveInteger nonNegativeInteger NMTOKEN ID".split()
-)
-
-
 @dataclass(frozen=True)
 class PlanningFeatures:
     """What the actions, predicates, functions and scenarios of a model use."""
@@ -93,8 +87,3 @@ def ancestry(name: str, classes: dict[str, ir.Class]) -> Iterable[str]:
         seen.append(current)
         current = classes[current].parent
     return seen
-
-
-def value_types(model: ir.Model) -> frozenset[str]:
-    """Names of types whose members are values (numbers, strings, enumeration values)."""
-    return BUILTIN_VALUE_TYPES | {t.name for t in model.types}
