@@ -416,6 +416,7 @@ class _Reader:
             return None
         cls_node = name_node = None
         slots: list[ir.Slot] = []
+        given: set[str] = set()
         for f in entries:
             if f.name == "class":
                 cls_node = f.value
@@ -424,9 +425,11 @@ class _Reader:
                     self.doc.error(f.key, f"the name of {what} is its key; 'name' is only for nested instances", "an attribute called 'name' goes under 'slots:'")
                 name_node = f.value
             elif f.name == "slots":
-                for sf in self.doc.mapping(f.value, f"the slots of {what}") or ():
-                    slots.extend(self._slot(sf, depth))
+                slots.extend(self._slot_block(f.value, depth, what))
+            elif f.name in given:
+                self.doc.error(f.key, f"'{f.name}' appears twice in {what}", "give several values as a list under one key, or write the slots as a list under 'slots:'")
             else:
+                given.add(f.name)
                 slots.extend(self._slot(f, depth))
         if cls_node is None:
             self.doc.error(node, f"{what} needs 'class'", "a world instance names its class: 'class: PoseLocation'")
@@ -437,12 +440,36 @@ class _Reader:
             return None
         return ir.Instance(name=name, cls=cls, slots=tuple(slots), span=self.doc.span(cls_node))
 
+    def _slot_block(self, node: Node, depth: int, what: str) -> list[ir.Slot]:
+        """``slots:`` — a mapping, or a list of one-entry mappings (any order, repeats, reserved names)."""
+        if not isinstance(node, SequenceNode):
+            return [s for f in self.doc.mapping(node, f"the slots of {what}") or () for s in self._slot(f, depth)]
+        out = []
+        for item in self.doc.sequence(node, f"the slots of {what}") or ():
+            pair = self.doc.mapping(item, f"a slot of {what}", hint="write each slot as '- Attribute: value'")
+            if pair is not None and len(pair) != 1:
+                self.doc.error(item, f"a slot of {what} is one 'Attribute: value' entry")
+                continue
+            for f in pair or ():
+                out.extend(self._slot(f, depth))
+        return out
+
     def _slot(self, f: Field, depth: int) -> list[ir.Slot]:
+        """``Attr: value``; a list of instances gives the attribute one slot per instance."""
         attr = self.doc.name_of(f.key, "an attribute")
-        value = self._value(f.value, depth + 1, f"the value of {f.name}")
+        span = self.doc.span(f.key)
+        node = f.value
+        if isinstance(node, SequenceNode) and node.value and all(isinstance(i, MappingNode) for i in node.value):
+            if not self.doc.first_visit(node):
+                return []
+            values = [self._nested(i, depth + 1) for i in node.value]
+            if attr is None:
+                return []
+            return [ir.Slot(attribute=attr, value=v, span=span) for v in values if v is not None]
+        value = self._value(node, depth + 1, f"the value of {f.name}")
         if attr is None or value is None:
             return []
-        return [ir.Slot(attribute=attr, value=value, span=self.doc.span(f.key))]
+        return [ir.Slot(attribute=attr, value=value, span=span)]
 
     def _value(self, node: Node, depth: int, what: str) -> ir.Value | None:
         """A world or setting value: a quoted text, a number, true/false, a name, a list, an instance."""
@@ -452,7 +479,12 @@ class _Reader:
             if depth > MAX_DEPTH:
                 self.doc.error(node, f"lists are nested deeper than {MAX_DEPTH} levels", code="KD009")
                 return None
-            items = [self._value(i, depth + 1, what) for i in self.doc.sequence(node, what) or ()]
+            items = []
+            for i in self.doc.sequence(node, what) or ():
+                if isinstance(i, MappingNode):
+                    self.doc.error(i, f"{what} is a list of values, which cannot hold an instance", "a list of instances gives an attribute several values: write only instances in it")
+                    continue
+                items.append(self._value(i, depth + 1, what))
             return ir.ListValue(items=tuple(i for i in items if i is not None), span=self.doc.span(node))
         if is_quoted(node):
             return ir.String(value=node.value, span=self.doc.span(node))

@@ -163,6 +163,22 @@ scenarios:
         Empty: []
         Nothing: {class: Thing}
       part_a_1: Part
+      station_1:  # repeated instances of one attribute
+        class: Station
+        Holder:
+          - {class: Holder, name: h1, Size: 1}
+          - class: Holder
+            name: h2
+            Size: 2
+        Label: "main"
+      shelf_1:
+        class: Shelf
+        slots:
+          - Item: a
+          - Item: b
+          - Note: "scattered"
+          - Box: {class: Box, name: b1, Size: 1}
+          - Note: "again"
   empty:
     doc: A scenario with nothing in it.
 
