@@ -165,16 +165,13 @@ def lower(model: ir.Model) -> Lowered:
         typed = tuple(f"?{local.name(VARIABLE, p.name)} - {type_name(p.type)}" for p in params)
         return typed, lambda n: "?" + local.name(VARIABLE, n)
 
-    predicates = []
-    for p in model.predicates:
-        symbol_name = names.name(SYMBOL, p.name, p.span)
-        typed, _ = typed_params(p.params)
-        predicates.append(Declaration(atom(symbol_name, list(typed)), comment(p.doc)))
-    functions = []
-    for f in model.functions:
-        symbol_name = names.name(SYMBOL, f.name, f.span)
-        typed, _ = typed_params(f.params)
-        functions.append(Declaration(atom(symbol_name, list(typed)), comment(f.doc)))
+    def declaration(d: ir.Predicate | ir.Function) -> Declaration:
+        symbol_name = names.name(SYMBOL, d.name, d.span)
+        typed, _ = typed_params(d.params)
+        return Declaration(atom(symbol_name, list(typed)), comment(d.doc))
+
+    predicates = [declaration(p) for p in model.predicates]
+    functions = [declaration(f) for f in model.functions]
     actions = []
     for a in model.actions:
         action_name = names.name(ACTION, a.name, a.span)
