@@ -37,6 +37,7 @@ class _Walk:
 
     classes: dict[ET.Element, str] = field(default_factory=dict)
     bad: set[ET.Element] = field(default_factory=set)  # elements whose type is wrong
+    unknown: set[ET.Element] = field(default_factory=set)  # ... because their xsi:type names no type
 
 
 class XmlImporter:
@@ -71,19 +72,23 @@ class XmlImporter:
         if tree.root not in walk.classes:
             return None
         self._validate(tree, walk)
+        names = self._names(tree.root)
+        self._check_references(walk, names)
         if self.diags.has_errors:
             return None
-        names = self._names(tree.root)
-        root = self._instance(tree.root, walk.classes[tree.root], walk, names)
-        return None if self.diags.has_errors else root
+        return self._instance(tree.root, walk.classes[tree.root], walk)
 
     # ------------------------------------------------------------ positions
     def _at(self, line: int, column: int) -> ir.Span:
         return ir.Span(file=self.file, line=line, column=column)
 
     def _span(self, el: ET.Element | None) -> ir.Span:
-        line, column = self.tree.where(el) if el is not None else (1, 1)
-        return self._at(line, column)
+        """The start tag's ``<name``, so that the caret underlines the element's name."""
+        if el is None:
+            return self._at(1, 1)
+        line, column = self.tree.where(el)
+        tag = el.tag.rpartition("}")[2]
+        return ir.Span(file=self.file, line=line, column=column, end_line=line, end_column=column + 1 + len(tag))
 
     # ------------------------------------------------------------ pass 2: classes
     def _classify(self, tree: PositionedTree) -> _Walk:
@@ -113,9 +118,8 @@ class XmlImporter:
         if value is None:
             cls = declared
             if self.xm.classes[cls].abstract:
-                concrete = [c for c in self.xm.subclasses(cls) if not self.xm.classes[c].abstract]
-                self.diags.error("KD603", f"<{el.tag}> is declared as the abstract {type_name(cls)}; its xsi:type must name a concrete one",
-                                 self._span(el), hint=f"for example xsi:type=\"{type_name(concrete[0])}\"" if concrete else None)
+                self.diags.error("KD603", f"<{el.tag}> is declared as the abstract {type_name(cls)}; an xsi:type must name a concrete one",
+                                 self._span(el), hint=self._concrete_hint(cls))
                 walk.bad.add(el)
                 return None
             return cls
@@ -124,6 +128,7 @@ class XmlImporter:
             self.diags.error("KD603", f"<{el.tag}> has xsi:type=\"{value}\", which is not a type of the model's schema",
                              self._span(el), hint=did_you_mean(local, self.by_type))
             walk.bad.add(el)
+            walk.unknown.add(el)
             return None
         cls = self.by_type[local]
         if not self.xm.is_subclass(cls, declared):
@@ -146,7 +151,8 @@ class XmlImporter:
     def _validate(self, tree: PositionedTree, walk: _Walk) -> None:
         from kdsl.importer.xml_schema import schema_errors
 
-        for err in schema_errors(self.xm, tree, walk.bad, walk.classes):
+        self.walk_classes = walk.classes
+        for err in schema_errors(self.xm, tree, walk.bad, walk.classes, walk.unknown):
             el = err.element
             if err.code == "KD602":
                 cls = walk.classes.get(err.parent)
@@ -159,8 +165,17 @@ class XmlImporter:
                 owner = f"<{err.parent.tag}>" + (f" ({type_name(cls)})" if cls else "")
                 at = f" before <{el.tag}>" if el is not err.parent else ""
                 self.diags.error("KD604", f"{owner} lacks its required element <{err.detail}>{at}", self._span(el))
+            elif err.code == "KD606":
+                self.diags.error("KD606", f"<{el.tag}> holds {(el.text or '').strip()!r}{self._type_of(err.parent, el)}: {err.detail}",
+                                 self._span(el))
             else:
                 self.diags.error(err.code, err.detail, self._span(el))
+
+    def _type_of(self, parent: ET.Element | None, el: ET.Element) -> str:
+        """``, which is not a PositiveDecimalType`` for a value element, when its field is known."""
+        cls = self.walk_classes.get(parent) if parent is not None else None
+        f = self.xm.field(cls, el.tag) if cls else None
+        return f", which is not a {self.xm.xsd_type(f.attribute.type)}" if f is not None else ""
 
     # ------------------------------------------------------------ conversion
     def _names(self, root: ET.Element) -> dict[str, ET.Element]:
@@ -172,7 +187,23 @@ class XmlImporter:
                 out.setdefault(name.text.strip(), el)
         return out
 
-    def _instance(self, el: ET.Element, cls: str, walk: _Walk, names: dict) -> ir.Instance:
+    def _check_references(self, walk: _Walk, names: dict[str, ET.Element]) -> None:
+        """Every ``ref`` element names an element of the document, of the referenced class."""
+        for el, cls in walk.classes.items():
+            for child in el:
+                f = self.xm.field(cls, child.tag)
+                if f is None or not f.attribute.ref:
+                    continue
+                a, text = f.attribute, " ".join((child.text or "").split())
+                target = names.get(text)
+                if target is None:
+                    self.diags.error("KD605", f"<{child.tag}> names {text}, but no element of the document has that Name",
+                                     self._span(child), hint=did_you_mean(text, names))
+                elif a.type in self.xm.classes and target in walk.classes and not self.xm.is_subclass(walk.classes[target], a.type):
+                    self.diags.error("KD603", f"<{child.tag}> refers to a {a.type}, but {text} is a {walk.classes[target]}",
+                                     self._span(child), hint=f"{text} is defined at line {self.tree.where(target)[0]}")
+
+    def _instance(self, el: ET.Element, cls: str, walk: _Walk) -> ir.Instance:
         name_el = el.find(NAME_ELEMENT)
         name = (name_el.text or "").strip() if name_el is not None else ""
         values: dict[str, list[ir.Value]] = {}
@@ -182,7 +213,7 @@ class XmlImporter:
                 continue
             f = self.xm.field(cls, child.tag)
             assert f is not None  # the schema has accepted the document
-            value = self._value(child, f.attribute, walk, names)
+            value = self._value(child, f.attribute, walk)
             if value is not None:
                 values.setdefault(child.tag, []).append(value)
                 spans.setdefault(child.tag, self._span(child))
@@ -193,21 +224,14 @@ class XmlImporter:
             slots.append(ir.Slot(attribute=attr, value=value, span=spans[attr]))
         return ir.Instance(name=name, cls=cls, slots=tuple(slots), span=self._span(el))
 
-    def _value(self, el: ET.Element, a: ir.Attribute, walk: _Walk, names: dict) -> ir.Value | None:
+    def _value(self, el: ET.Element, a: ir.Attribute, walk: _Walk) -> ir.Value | None:
         kind = self.xm.kind(a)
         span = self._span(el)
         raw = el.text or ""
         if kind == "class":
-            return self._instance(el, walk.classes[el], walk, names)
+            return self._instance(el, walk.classes[el], walk)
         text = " ".join(raw.split())
         if kind == "ref":
-            target = names.get(text)
-            if target is None:
-                self.diags.error("KD605", f"<{el.tag}> names {text}, but no element of the document has that Name",
-                                 span, hint=did_you_mean(text, names))
-            elif a.type in self.xm.classes and target in walk.classes and not self.xm.is_subclass(walk.classes[target], a.type):
-                self.diags.error("KD603", f"<{el.tag}> refers to a {a.type}, but {text} is a {walk.classes[target]}",
-                                 span, hint=f"{text} is defined at line {self.tree.where(target)[0]}")
             return ir.Ref(name=text, span=span)
         if kind == "enum":
             return ir.Ref(name=text, span=span)

@@ -7,6 +7,7 @@ and name references are left out: the importer's own walk reports those more pre
 
 from __future__ import annotations
 
+import re
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from functools import lru_cache
@@ -14,8 +15,10 @@ from typing import Iterable
 
 import xmlschema
 
-from kdsl.importer.xml_read import PositionedTree
+from kdsl.importer.xml_read import XSI, PositionedTree
 from kdsl.lower.xml_model import NAME_ELEMENT, XmlModel
+
+XSI_TYPE = f"{{{XSI}}}type"
 
 
 @dataclass(frozen=True)
@@ -41,9 +44,24 @@ def _skipped(reason: str) -> bool:
     return ("IDREF" in reason and "not found" in reason) or "cannot substitute" in reason or reason.endswith("is abstract")
 
 
-def schema_errors(xm: XmlModel, tree: PositionedTree, bad: set[ET.Element], classes: dict[ET.Element, str]) -> list[SchemaError]:
-    """Every schema violation of the document, without repeats and without those below ``bad``."""
+def schema_errors(xm: XmlModel, tree: PositionedTree, bad: set[ET.Element], classes: dict[ET.Element, str],
+                  unknown: set[ET.Element] = frozenset()) -> list[SchemaError]:  # type: ignore[assignment]
+    """Every schema violation of the document, without repeats and without those below ``bad``.
+
+    An ``xsi:type`` naming no type stops xmlschema altogether, so those attributes (already
+    reported) are taken off for the validation and put back after it.
+    """
     schema = compiled_schema(schema_text(xm))
+    removed = {el: el.attrib.pop(XSI_TYPE) for el in unknown if XSI_TYPE in el.attrib}
+    try:
+        return _errors(schema, xm, tree, bad, classes)
+    finally:
+        for el, value in removed.items():
+            el.set(XSI_TYPE, value)
+
+
+def _errors(schema: xmlschema.XMLSchema, xm: XmlModel, tree: PositionedTree, bad: set[ET.Element],
+            classes: dict[ET.Element, str]) -> list[SchemaError]:
     parents = {child: parent for parent in tree.root.iter() for child in parent}
 
     def under_bad(el: ET.Element | None) -> bool:
@@ -60,7 +78,7 @@ def schema_errors(xm: XmlModel, tree: PositionedTree, bad: set[ET.Element], clas
             el = e.elem if isinstance(e.elem, ET.Element) else tree.root
             if _skipped(reason) or under_bad(el):
                 continue
-            err = _classify(xm, e, el, reason, classes)
+            err = _classify(xm, e, el, reason, classes, parents.get)
             if err is not None and not under_bad(err.element) and err not in out:
                 out.append(err)
     except (xmlschema.XMLSchemaException, KeyError, ValueError) as e:  # the validator gave up on this document
@@ -68,7 +86,11 @@ def schema_errors(xm: XmlModel, tree: PositionedTree, bad: set[ET.Element], clas
     return out
 
 
-def _classify(xm: XmlModel, e: Exception, el: ET.Element, reason: str, classes: dict[ET.Element, str]) -> SchemaError | None:
+_DECIMAL_REPR = re.compile(r"Decimal\('([^']*)'\)")
+
+
+def _classify(xm: XmlModel, e: Exception, el: ET.Element, reason: str, classes: dict[ET.Element, str],
+              parent_of) -> SchemaError | None:
     if isinstance(e, xmlschema.XMLSchemaChildrenValidationError):
         child = e.invalid_child if isinstance(e.invalid_child, ET.Element) else None
         expected = _names(e.expected)
@@ -85,14 +107,24 @@ def _classify(xm: XmlModel, e: Exception, el: ET.Element, reason: str, classes: 
             return SchemaError("KD602", child, el, child.tag)
         if missing:
             return SchemaError("KD604", child, el, missing[0])
-        return SchemaError("KD607", child, el, f"<{child.tag}> is out of place in <{el.tag}>: {reason}")
+        return SchemaError("KD607", child, el, _out_of_place(child, el, list(fields), expected, reason))
     if "duplicated xs:ID" in reason:
         return SchemaError("KD608", el, None, f"the Name {(el.text or '').strip()} is given to two elements; names must be unique")
     obj = getattr(e, "obj", None)
     if not isinstance(obj, ET.Element):
-        text = (el.text or "").strip()
-        return SchemaError("KD606", el, None, f"<{el.tag}> holds {text!r}: {reason}")
+        return SchemaError("KD606", el, parent_of(el), _DECIMAL_REPR.sub(r"\1", reason))
     return SchemaError("KD607", el, None, f"<{el.tag}>: {reason}")
+
+
+def _out_of_place(child: ET.Element, parent: ET.Element, order: list[str], expected: list[str], reason: str) -> str:
+    """Say which element should have come first, when one that comes earlier is further down."""
+    if child.tag in order:
+        earlier = [c for c in parent if c.tag in expected and c.tag in order and order.index(c.tag) < order.index(child.tag)]
+        if earlier:
+            return f"<{child.tag}> is out of order: <{earlier[0].tag}>, further down, comes before it"
+        if sum(1 for c in parent if c.tag == child.tag) > 1:
+            return f"<{child.tag}> appears more often than its type allows here"
+    return f"<{child.tag}> is out of place in <{parent.tag}>: {reason}"
 
 
 def _names(expected: Iterable | None) -> list[str]:
