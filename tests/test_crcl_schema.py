@@ -121,3 +121,11 @@ def test_kdsl_argument_names():
     ]
     assert s["OpenToolChanger"].args == () and s["CloseToolChanger"].args == ()
     assert [e.name for e in s["SetEndPoseTolerance"].unwritable] == ["Tolerance"]
+
+
+def test_docs_list_the_vocabulary_as_the_code_derives_it():
+    from kdsl.crcl.describe import vocabulary_table
+    from tests.conftest import ROOT
+
+    text = (ROOT / "docs" / "crcl.md").read_text(encoding="utf-8")
+    assert vocabulary_table() in text, "docs/crcl.md: paste kdsl.crcl.describe.vocabulary_table() between its markers"

@@ -286,3 +286,42 @@ def test_output_is_byte_deterministic(build):
     assert digests == {local}
     for text in build.files.values():
         assert "\r" not in text and text.endswith("\n") and not text.endswith("\n\n")
+
+
+def _instances(values):
+    from kdsl import ir
+
+    for v in values:
+        if isinstance(v, ir.Instance):
+            yield v
+            yield from _instances(s.value for s in v.slots)
+        elif isinstance(v, ir.ListValue):
+            yield from _instances(v.items)
+
+
+def test_grasp_and_release_settings_fit_the_cells_end_effectors(build, rows):
+    """CRCL: a positive Setting powers a two-state effector. The cell's effectors are vacuum cups,
+    so an action that makes the robot hold something ends with suction on (1), one that makes
+    it let go with suction off (0)."""
+    model = build.model
+    parents = {c.name: c.parent for c in model.classes}
+
+    def lineage(name):
+        while name:
+            yield name
+            name = parents.get(name)
+
+    effectors = {
+        i.cls for s in model.scenarios for i in _instances(s.world) if "EndEffector" in lineage(i.cls)
+    }
+    assert effectors and all("VacuumEffector" in lineage(c) for c in effectors), effectors
+    settings = {}
+    for r in rows:
+        if r["command"] == "SetEndEffector":
+            settings.setdefault(r["action"], []).append(r["arguments"])
+    for action in model.actions:
+        holds = [e for e in action.effects if getattr(e, "predicate", "").startswith("robot-holds-")]
+        if not holds:
+            continue
+        expected = "Setting=0" if holds[0].negated else "Setting=1"
+        assert settings.get(action.name, [])[-1:] == [expected], action.name

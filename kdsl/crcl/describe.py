@@ -79,3 +79,21 @@ def describe(t: CommandTemplate, unit: str = "m") -> str:
     if not t.fields:
         return f"{c}."
     return f"{c} with " + ", ".join(f"{f.element} {_value_text(f.value, unit)}" for f in t.fields) + "."
+
+
+def vocabulary_table() -> str:
+    """The kdsl spelling of every CRCL middle command, as a Markdown table (docs/crcl.md)."""
+    from kdsl.crcl.vocabulary import signatures
+
+    lines = ["| CRCL command | kdsl arguments → CRCL element: value |", "| --- | --- |"]
+    for s in signatures().values():
+        parts = []
+        for a in s.args:
+            element = a.element + (f" ({a.variant} {a.leaf})" if a.variant else "")
+            default = f" = {format_value(a.default)}" if a.default is not None else ""  # type: ignore[arg-type]
+            repeat = " (repeatable)" if a.repeat else ""
+            parts.append(f"`{a.name}{default}`{repeat} → {element}: {a.describe()}")
+        if s.unwritable:
+            parts.append("not writable in a table: needs " + ", ".join(e.name for e in s.unwritable))
+        lines.append(f"| {s.name} | {'<br>'.join(parts) or '(none)'} |")
+    return "\n".join(lines)
