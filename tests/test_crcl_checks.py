@@ -102,3 +102,20 @@ def test_build_reports_them_through_the_semantic_rules():
     assert not result.ok
     codes = {d.code for d in result.diagnostics if d.code.startswith("KD4")}
     assert codes == {"KD401", "KD402", "KD403"}
+
+
+def test_yaml_spelling_gives_the_same_located_diagnostics():
+    model_dir = DATA / "bad-yaml"
+    _, diags = _crcl_diagnostics(model_dir)
+    lines = (model_dir / "model.yaml").read_text(encoding="utf-8").splitlines()
+
+    def where(text: str) -> tuple[int, int]:
+        n = next(i for i, line in enumerate(lines, start=1) if text in line)
+        return n, lines[n - 1].index(text) + 1
+
+    got = [(d.code, d.span.line, d.span.column) for d in diags]
+    assert got == [
+        ("KD401", *where("MoveToo")),
+        ("KD402", *where("1.5")),
+        ("KD403", *where("gripper")),
+    ]
