@@ -116,31 +116,53 @@ _BREAK = re.compile(r"(?<! ) (?! )")  # a single space: folding it back gives th
 
 
 def wrapped(s: Scalar, first: int, indent: int) -> list[str] | None:
-    """A long plain text folded over several lines (YAML reads the breaks back as spaces)."""
-    if s.kind not in ("text", "dsl") or first + len(s.text) <= WIDTH:
+    """A long text folded over several lines at single spaces (YAML reads each break as a space).
+
+    Plain and quoted scalars fold alike; formulas break before 'and' / 'or' of the lowest
+    parenthesis depth that fits, so the lines follow the formula's structure.
+    """
+    if s.kind not in ("text", "dsl"):
         return None
-    if not (plain_ok(s.text, False) and _reads_as_text(s.text)):
+    shown = scalar_text(s, False)
+    if first + len(shown) <= WIDTH or shown.startswith('"'):
         return None
-    words = _words(s.text, WIDTH - indent) if s.kind == "dsl" else _BREAK.split(s.text)
-    lines, current, limit = [], "", WIDTH - first
-    for w in words:
-        if current and len(current) + 1 + len(w) > limit:
-            lines.append(current)
-            current, limit = w, WIDTH - indent
-        else:
-            current = f"{current} {w}" if current else w
-    lines.append(current)
+    lines = _fold(shown, WIDTH - first, WIDTH - indent, s.kind == "dsl")
     if len(lines) == 1 or any(line.startswith("#") for line in lines[1:]):
         return None
     return [lines[0]] + [" " * indent + line for line in lines[1:]]
 
 
-def _words(text: str, width: int) -> list[str]:
-    """A formula's pieces for folding: break before 'and' / 'or', else at any single space."""
-    pieces: list[str] = []
-    for chunk in re.split(r"(?<! ) (?=(?:and|or) )", text):
-        pieces.extend(_BREAK.split(chunk) if len(chunk) > width else [chunk])
-    return pieces
+def _fold(text: str, first: int, rest: int, formula: bool) -> list[str]:
+    breaks = [m.start() for m in _BREAK.finditer(text)]
+    preferred: dict[int, int] = {}
+    if formula:
+        depth = 0
+        at = set(breaks)
+        for i, ch in enumerate(text):
+            if ch == "(":
+                depth += 1
+            elif ch == ")":
+                depth -= 1
+            elif i in at and text.startswith(("and ", "or "), i + 1):
+                preferred[i] = depth
+    lines, start, limit = [], 0, first
+    while len(text) - start > limit:
+        fits = [i for i in breaks if start < i <= start + limit]
+        if not fits:
+            later = [i for i in breaks if i > start]
+            if not later:
+                break
+            fits = later[:1]
+        ranked = [i for i in fits if i in preferred]
+        if ranked and max(ranked) - start > limit // 3:
+            low = min(preferred[i] for i in ranked if i - start > limit // 3)
+            cut = max(i for i in ranked if preferred[i] == low and i - start > limit // 3)
+        else:
+            cut = max(fits)
+        lines.append(text[start:cut])
+        start, limit = cut + 1, rest
+    lines.append(text[start:])
+    return lines
 
 
 def _has_comments(n: YNode, comments) -> bool:
