@@ -54,9 +54,9 @@ def describe(t: CommandTemplate, unit: str = "m") -> str:
     if c == "SetEndEffector":
         (s,) = _values(t, "Setting")
         if s == 1:
-            return "Open the end effector fully (a vacuum effector: suction on)."
+            return "Set the end effector fully on (a vacuum cup sucks, a gripper opens)."
         if s == 0:
-            return "Close the end effector (a vacuum effector: suction off)."
+            return "Set the end effector off (a vacuum cup lets go, a gripper closes)."
         return f"Set the end effector to {_fraction(s)} of its range."
     if c == "Dwell":
         (s,) = _values(t, "DwellTime")
