@@ -51,6 +51,16 @@ def report(diags: Diagnostics, sources: SourceCache, fmt: Format) -> None:
         typer.echo(", ".join(parts), err=True)
 
 
+IO_CODES = frozenset({"KD005"})  # a file that cannot be read at all: I/O, not the model
+
+
+def failure_code(diags: Diagnostics, model_found: bool) -> int:
+    """2 when the model could not be found or read (usage or I/O), else 1 for model errors."""
+    if not model_found or any(d.is_error and d.code in IO_CODES for d in diags):
+        return EXIT_USAGE
+    return EXIT_MODEL
+
+
 def fail_usage(message: str) -> None:
     typer.echo(f"kdsl: error: {message}", err=True)
     raise typer.Exit(EXIT_USAGE)
@@ -96,7 +106,7 @@ def build(
         return
     report(result.diagnostics, result.sources, fmt)
     if not result.ok:
-        raise typer.Exit(EXIT_MODEL)
+        raise typer.Exit(failure_code(result.diagnostics, result.entry is not None))
     if fmt is Format.text:
         dest = out or b.default_out(model_dir)
         typer.echo(f"wrote {len(result.files) + 1} files to {b.shown(dest)}", err=True)
@@ -128,7 +138,7 @@ def check(
             typer.echo(f"rebuilt {b.shown(out or b.default_out(model_dir))}", err=True)
     report(result.diagnostics, result.sources, fmt)
     if not result.ok or result.diagnostics.has_errors:
-        raise typer.Exit(EXIT_MODEL)
+        raise typer.Exit(failure_code(result.diagnostics, result.entry is not None))
     if fmt is Format.text:
         typer.echo("ok: the model is consistent and its generated output is in sync", err=True)
 

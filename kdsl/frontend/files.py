@@ -69,16 +69,24 @@ def load_tree(entry: Path, read_one: Reader, diags: Diagnostics, sources: Source
     items: list = []
 
     def visit(path: Path, span: ir.Span | None) -> None:
-        real = path.resolve()
+        try:
+            real = path.resolve()
+            is_file, is_dir = path.is_file(), path.is_dir()
+        except (OSError, ValueError) as e:  # a name too long for the file system, a NUL byte
+            diags.error("KD007" if span else "KD005", f"cannot open {display_path(path)}: {getattr(e, 'strerror', None) or e}", span)
+            return
         if real in stack:
             chain = " → ".join(display_path(p) for p in stack[stack.index(real) :] + [real])
             diags.error("KD008", f"import cycle: {chain}", span, hint="move the shared definitions to a file both import")
             return
         if real in done:
             return
-        if not path.is_file():
+        if not is_file:
             if span is None:
                 diags.error("KD005", f"cannot read {display_path(path)}: no such file", None)
+            elif is_dir:
+                diags.error("KD007", f"imported path {display_path(path)} is a folder, not a model file", span,
+                            hint='an import names one file: import "objects.kdsl"')
             else:
                 diags.error("KD007", f"imported file {display_path(path)} does not exist", span)
             return

@@ -23,13 +23,23 @@ class Loaded:
 
 
 def find_entry(target: Path) -> Path | None:
-    if target.is_file():
-        return target
-    for name in ENTRY_NAMES:
-        candidate = target / name
-        if candidate.is_file():
-            return candidate
+    try:
+        if target.is_file():
+            return target
+        for name in ENTRY_NAMES:
+            candidate = target / name
+            if candidate.is_file():
+                return candidate
+    except (OSError, ValueError):  # a name the file system refuses: reported as not found
+        return None
     return None
+
+
+def _exists(path: Path) -> bool:
+    try:
+        return path.exists()
+    except (OSError, ValueError):
+        return False
 
 
 def _reader_for(path: Path):
@@ -46,7 +56,7 @@ def load_model(target: Path) -> Loaded:
     sources = SourceCache()
     entry = find_entry(target)
     if entry is None:
-        if not target.exists():
+        if not _exists(target):
             diags.error("KD005", f"{display_path(target)} does not exist")
         else:
             diags.error(

@@ -60,10 +60,15 @@ class _KdslIndenter(Indenter):
     tab_len = 8
 
     def _process(self, stream: Iterator[Token]) -> Iterator[Token]:
+        self.open_parens: list[Token] = []  # the unclosed brackets, for "'(' is not closed"
         for tok in super()._process(stream):
             depth = self.paren_level + len(self.indent_level)
             if depth > MAX_DEPTH:
                 raise DepthError(tok)
+            if tok.type in self.OPEN_PAREN_types:
+                self.open_parens.append(tok)
+            elif tok.type in self.CLOSE_PAREN_types and self.open_parens:
+                self.open_parens.pop()
             yield tok
 
 
@@ -117,60 +122,52 @@ def _eof_span(text: str, file: str) -> Span:
 
 def parse_text(text: str, file: str) -> tuple[Tree | None, Diagnostic | None]:
     """Parse one file's text; return the tree, or the syntax error as a diagnostic."""
+    from kdsl.syntax.errors import syntax_error
+
     source = text if text.endswith("\n") else text + "\n"
+    parser = _parser()
     try:
-        return _parser().parse(source), None
+        tree = parser.parse(source)
     except DepthError as e:
-        return None, Diagnostic(
-            "KD009",
-            f"nesting is deeper than {MAX_DEPTH} levels",
-            token_span(e.token, file),
-            hint="split the expression or block into smaller definitions",
-        )
-    except DedentError as e:
-        line = _dedent_line(source, str(e))
-        return None, Diagnostic(
-            "KD004",
-            "this line's indentation matches no enclosing block",
-            Span(file=file, line=line, column=1),
-            hint="indent with the same number of spaces as a line above it",
-        )
-    except UnexpectedCharacters as e:
-        ch = source[e.pos_in_stream] if e.pos_in_stream is not None and e.pos_in_stream < len(source) else "?"
-        hint = None
-        if ch == "'":
-            hint = "strings are written in double quotes"
-        elif ch == "\t":
-            hint = "indent with spaces"
-        return None, Diagnostic(
-            "KD001",
-            f"unexpected character {ch!r}",
-            Span(file=file, line=e.line, column=e.column, end_line=e.line, end_column=e.column + 1),
-            hint=hint,
-        )
-    except UnexpectedEOF as e:
-        return None, Diagnostic(
-            "KD003",
-            f"the file ends too early; expected {_expected(set(e.expected))}",
-            _eof_span(text, file),
-        )
-    except UnexpectedToken as e:
-        tok = e.token
-        if tok.type == "$END":
-            return None, Diagnostic(
-                "KD003",
-                f"the file ends too early; expected {_expected(set(e.expected))}",
-                _eof_span(text, file),
+        return None, _depth_error(token_span(e.token, file))
+    except (DedentError, UnexpectedInput) as e:
+        postlex = parser.options.postlex
+        return None, syntax_error(e, text, source, file, parser, list(getattr(postlex, "open_parens", [])))
+    deep = too_deep(tree, file)
+    if deep is not None:
+        return None, deep
+    return tree, None
+
+
+MAX_TREE_DEPTH = 200  # rule nesting (a `not not ... not` chain, a long `a + b + ...`), for later stages
+
+
+def _depth_error(span: Span) -> Diagnostic:
+    return Diagnostic(
+        "KD009",
+        f"nesting is deeper than {MAX_DEPTH} levels",
+        span,
+        hint="split the expression or block into smaller definitions",
+    )
+
+
+def too_deep(tree: Tree, file: str) -> Diagnostic | None:
+    """KD009 when the parse tree is deeper than later stages can walk (they recurse)."""
+    stack: list[tuple[Tree, int]] = [(tree, 1)]
+    while stack:
+        node, depth = stack.pop()
+        if depth > MAX_TREE_DEPTH:
+            meta = node.meta
+            line = getattr(meta, "line", 1)
+            col = getattr(meta, "column", 1)
+            return Diagnostic(
+                "KD009",
+                f"this expression is nested more than {MAX_TREE_DEPTH} levels deep",
+                Span(file=file, line=line, column=col, end_line=line, end_column=col + 1),
+                hint="split it into smaller definitions (a relation can use other relations)",
             )
-        span = token_span(tok, file)
-        if tok.type in ("_INDENT", "_DEDENT", "_NL"):
-            span = _span_for_layout_token(source, tok, file)
-        code = "KD004" if tok.type == "_INDENT" else "KD002"
-        message = f"unexpected {_describe(tok)}; expected {_expected(set(e.expected))}"
-        hint = _hint_for(tok, set(e.expected))
-        return None, Diagnostic(code, message, span, hint=hint)
-    except UnexpectedInput as e:  # pragma: no cover - other lark input errors
-        return None, Diagnostic("KD002", str(e).splitlines()[0], Span(file=file, line=e.line, column=e.column))
+        stack.extend((child, depth + 1) for child in node.children if isinstance(child, Tree))
+    return None
 
 
 def _span_for_layout_token(source: str, tok: Token, file: str) -> Span:

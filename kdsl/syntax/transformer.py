@@ -50,6 +50,9 @@ class _Section:
     span: ir.Span
 
 
+MAX_EXPONENT = 308  # the range of an IEEE double
+
+
 def unquote(s: str) -> str:
     body = s[1:-1]
     if "\\" not in body:
@@ -99,13 +102,23 @@ class ToIR(Transformer):
 
     def _decimal(self, text: str, tok: Token | None) -> Decimal:
         try:
-            return Decimal(text)
+            value = Decimal(text)
         except InvalidOperation:  # pragma: no cover - the grammar admits only valid numerals
             self.diags.error("KD010", f"invalid number {text!r}", self._tspan(tok) if tok else None)
             return Decimal(0)
+        if value and abs(value.adjusted()) > MAX_EXPONENT:  # targets write numbers out in full
+            self.diags.error(
+                "KD010", f"number {text} is out of range", self._tspan(tok) if tok else None,
+                hint=f"numbers are between 1e-{MAX_EXPONENT} and 1e{MAX_EXPONENT} in size, as doubles are",
+            )
+            return Decimal(0)
+        return value
 
     def _int(self, tok: Token, what: str) -> int:
         value = self._decimal(str(tok), tok)
+        if value.copy_abs() >= 10**9:  # int() of 1e999999999 would take minutes
+            self.diags.error("KD010", f"{what} {tok} is too large", self._tspan(tok))
+            return 0
         if value != value.to_integral_value():
             self.diags.error("KD010", f"{what} must be a whole number, not {tok}", self._tspan(tok))
         return int(value)
