@@ -48,7 +48,9 @@ def validate(problem, plan):
 
 
 @pytest.mark.parametrize("kit", KITS)
-def test_enhsp_solves_and_the_plan_is_valid(kit: str, kitting_pddl: Path, java: str, up_env, reference) -> None:  # noqa: F811
+def test_enhsp_solves_and_the_plan_is_valid(
+    kit: str, kitting_pddl: Path, java: str, up_env, reference  # noqa: F811
+) -> None:
     from unified_planning.engines import PlanGenerationResultStatus
     from unified_planning.shortcuts import OneshotPlanner
 

@@ -213,7 +213,9 @@ def _header(model: ir.Model) -> tuple[str, ...]:
     return tuple(lines)
 
 
-def _type_lines(model: ir.Model, used: tuple[str, ...], classes: dict[str, ir.Class], type_name: Term) -> tuple[str, ...]:
+def _type_lines(
+    model: ir.Model, used: tuple[str, ...], classes: dict[str, ir.Class], type_name: Term
+) -> tuple[str, ...]:
     """``T - P`` per type with a supertype, in declaration order; then the roots, which must
     come last in a PDDL typed list.
 
