@@ -119,3 +119,19 @@ def test_yaml_spelling_gives_the_same_located_diagnostics():
         ("KD402", *where("1.5")),
         ("KD403", *where("gripper")),
     ]
+
+
+def test_numbers_beyond_double_are_refused_quickly():
+    """The DSL parser refuses them first (KD010); an IR from elsewhere must not hang the emitter."""
+    from decimal import Decimal
+
+    from kdsl import ir
+    from kdsl.crcl.translate import translate_action
+
+    span = ir.Span(file="x.kdsl", line=3, column=24)
+    huge = ir.Arg(name="seconds", value=ir.Number(value=Decimal("1e999999999"), span=span), span=span)
+    action = ir.Action(name="wait", commands=(ir.RobotCommand(name="Dwell", args=(huge,), span=span),))
+    diags = Diagnostics()
+    assert translate_action(action, ir.Model(actions=(action,)), diags) == []
+    assert [(d.code, d.span.column) for d in diags] == [("KD402", 24)]
+    assert "beyond the range" in diags.items[0].message

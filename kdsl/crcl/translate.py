@@ -70,6 +70,11 @@ class ActionContext:
         return any(a.name == attribute for c in line for a in c.attributes)
 
 
+def fits_double(d: Decimal) -> bool:
+    """Within xs:double's range (about 1e±308), so it can be written out in plain digits."""
+    return d == 0 or -308 <= d.adjusted() <= 308
+
+
 def name_span(cmd: ir.RobotCommand) -> ir.Span | None:
     s = cmd.span
     if s is None:
@@ -243,6 +248,9 @@ class _Translator:
                 return v.value
         elif kind in ("number", "integer"):
             if isinstance(v, ir.Number):
+                if not fits_double(v.value):
+                    self.error("KD402", f"{where}: {v.value} is beyond the range of CRCL's numbers (xs:double)", span)
+                    return None
                 if kind == "integer" and v.value != v.value.to_integral_value():
                     self.error("KD402", f"{where} must be a whole number, not {format_value(v.value)}", span)
                     return None
@@ -339,7 +347,7 @@ class _Translator:
         if v.name == "above":
             base = self.pose(args[0].value, "the first argument of above()", args[0].value.span or span)
             h = args[1].value
-            if not isinstance(h, ir.Number) or h.value < 0:
+            if not isinstance(h, ir.Number) or h.value < 0 or not fits_double(h.value):
                 self.error(
                     "KD402",
                     "the height of above(P, h) must be a number >= 0 (in the model's length unit)",
@@ -396,7 +404,7 @@ _POSE_HINT = "a pose is pose(p), above(P, h) or slot(kit, part)"
 
 def _kind_of(v: ir.Value) -> str:
     if isinstance(v, ir.Number):
-        return f"the number {format_value(v.value)}"
+        return f"the number {format_value(v.value) if fits_double(v.value) else v.value}"
     if isinstance(v, ir.String):
         return "a string"
     if isinstance(v, ir.Bool):
