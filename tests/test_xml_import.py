@@ -200,6 +200,30 @@ def test_small_document_imports_to_the_model_world() -> None:
     assert nested_part == canonical_ir(world[1], XmlModel(built.model))
 
 
+def test_document_type_declarations_are_refused(kitting_model, tmp_path: Path) -> None:
+    """No DTD, so no entity expansion (the 'billion laughs') and no external entity."""
+    path = tmp_path / "dtd.xml"
+    path.write_text('<?xml version="1.0"?>\n<!DOCTYPE KittingWorkstation [<!ENTITY a "aaaa">]>\n<KittingWorkstation/>\n', encoding="utf-8")
+    diags = Diagnostics()
+    assert XmlImporter(kitting_model, path, diags).run() is None
+    assert [(d.code, d.span.line) for d in diags] == [("KD601", 2)]
+
+
+def test_deep_nesting_is_refused_not_a_crash(kitting_model, tmp_path: Path) -> None:
+    path = tmp_path / "deep.xml"
+    path.write_text("<KittingWorkstation>" + "<Object>" * 5000 + "</Object>" * 5000 + "</KittingWorkstation>\n", encoding="utf-8")
+    diags = Diagnostics()
+    assert XmlImporter(kitting_model, path, diags).run() is None
+    assert [d.code for d in diags] == ["KD009"]
+
+
+def test_name_of_an_existing_scenario_is_a_warning(reference: Path) -> None:
+    run = invoke("import", "xml", str(NIST_DATA / "kittingInstancesInit1.xml"), "--model", str(KITTING), "--scenario", "a2b1c1")
+    assert run.exit_code == 0
+    assert "warning[KD102]: the model already has a scenario a2b1c1" in run.stderr
+    assert "scenario a2b1c1 " in run.stdout
+
+
 def test_usage_errors(tmp_path: Path) -> None:
     assert invoke("import", "xml", str(tmp_path / "none.xml"), "--model", str(CELL)).exit_code == 2
     good = DATA / "cell-good.xml"

@@ -37,8 +37,8 @@ def import_xml_command(
     file: Path = typer.Argument(..., help="The XML instance document (NIST kittingInstances*.xml style)."),
     model_dir: Path = typer.Option(..., "--model", help="The model whose classes the document must fit."),
     fmt: OutFormat = typer.Option(OutFormat.dsl, "--format", help="Write the scenario in the DSL or in YAML."),
-    scenario: Optional[str] = typer.Option(None, "--scenario", help="Name of the scenario [default: from the file name]."),
-    out: Optional[Path] = typer.Option(None, "--out", help="Write to this file [default: standard output]."),
+    scenario: Optional[str] = typer.Option(None, "--scenario", help="Name of the scenario (default: from the file name)."),
+    out: Optional[Path] = typer.Option(None, "--out", help="Write to this file (default: standard output)."),
     diag_format: str = typer.Option("text", "--diagnostics", help="How to print diagnostics: text or json."),
 ) -> None:
     """Read an XML world document, check it against the model's XML Schema, write it as a scenario world."""
@@ -60,6 +60,10 @@ def import_xml_command(
         report(loaded.diagnostics, loaded.sources, shown_fmt)
         raise typer.Exit(EXIT_MODEL if loaded.model is not None or model_dir.exists() else EXIT_USAGE)
     diags = Diagnostics()
+    existing = next((s for s in loaded.model.scenarios if s.name == name), None)
+    if existing is not None:
+        diags.warning("KD102", f"the model already has a scenario {name}; the imported one would be a second definition",
+                      existing.span, hint="give the import another name with --scenario, or merge its world into that scenario")
     importer = XmlImporter(loaded.model, file, diags)
     root = importer.run()
     text = None
@@ -71,6 +75,7 @@ def import_xml_command(
     if text is None or diags.has_errors:
         report(diags, loaded.sources, shown_fmt)
         raise typer.Exit(EXIT_MODEL)
+    report(diags, loaded.sources, shown_fmt)  # warnings
     if out is None:
         typer.echo(text, nl=False)
     else:

@@ -61,7 +61,8 @@ class XmlImporter:
         try:
             tree = parse_xml(data)
         except XmlSyntaxError as e:
-            self.diags.error("KD601", f"the XML document is not well-formed: {e.message}", self._at(e.line, e.column))
+            message = f"the XML document is not well-formed: {e.message}" if e.code == "KD601" else e.message
+            self.diags.error(e.code, message, self._at(e.line, e.column))
             return None
         self.tree = tree
         if not self.xm.roots:

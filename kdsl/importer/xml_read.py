@@ -26,10 +26,13 @@ class PositionedTree:
         return self.positions.get(element, (1, 1))
 
 
+MAX_DEPTH = 200  # elements inside elements; NIST's documents go 9 deep
+
+
 class XmlSyntaxError(Exception):
-    def __init__(self, message: str, line: int, column: int) -> None:
+    def __init__(self, message: str, line: int, column: int, code: str = "KD601") -> None:
         super().__init__(message)
-        self.message, self.line, self.column = message, line, column
+        self.message, self.line, self.column, self.code = message, line, column, code
 
 
 def _clark(name: str) -> str:
@@ -47,9 +50,19 @@ def parse_xml(data: bytes) -> PositionedTree:
     positions: dict[ET.Element, tuple[int, int]] = {}
     namespaces: dict[str, str] = {}
 
+    depth = [0]
+
     def start(tag: str, attrs: dict[str, str]) -> None:
+        depth[0] += 1
+        if depth[0] > MAX_DEPTH:  # later stages walk the tree recursively
+            raise XmlSyntaxError(f"elements are nested deeper than {MAX_DEPTH} levels", parser.CurrentLineNumber,
+                                 parser.CurrentColumnNumber + 1, code="KD009")
         el = builder.start(_clark(tag), {_clark(k): v for k, v in attrs.items()})
         positions[el] = (parser.CurrentLineNumber, parser.CurrentColumnNumber + 1)
+
+    def end(tag: str) -> None:
+        depth[0] -= 1
+        builder.end(_clark(tag))
 
     def start_ns(prefix: str | None, uri: str) -> None:
         namespaces.setdefault(prefix or "", uri)
@@ -59,7 +72,7 @@ def parse_xml(data: bytes) -> PositionedTree:
                              parser.CurrentColumnNumber + 1)
 
     parser.StartElementHandler = start
-    parser.EndElementHandler = lambda tag: builder.end(_clark(tag))
+    parser.EndElementHandler = end
     parser.CharacterDataHandler = builder.data
     parser.StartNamespaceDeclHandler = start_ns
     parser.StartDoctypeDeclHandler = refuse_dtd
