@@ -195,6 +195,8 @@ class Relational:
         self.types: dict[str, ir.SimpleType] = {}
         for t in model.types:
             self.types.setdefault(t.name, t)
+        self._slots: dict[tuple[str, str], Slot | None] = {}
+        self._chains: dict[str, list[str]] = {}
 
     # ------------------------------------------------------------ hierarchy
     def ancestors(self, name: str) -> list[str]:
@@ -208,7 +210,9 @@ class Relational:
 
     def chain(self, name: str) -> list[str]:
         """The tables an object of class ``name`` has rows in, root first."""
-        return list(reversed(self.ancestors(name)))
+        if name not in self._chains:
+            self._chains[name] = list(reversed(self.ancestors(name)))
+        return self._chains[name]
 
     def parent(self, name: str) -> str | None:
         chain = self.ancestors(name)
@@ -263,11 +267,13 @@ class Relational:
 
     def find_slot(self, cls: str, attribute: str) -> Slot | None:
         """The slot of attribute ``attribute`` of an object of class ``cls`` (nearest class first)."""
-        for c in self.ancestors(cls):
-            for a in self.classes[c].attributes:
-                if a.name == attribute:
-                    return self.slot(c, a)
-        return None
+        key = (cls, attribute)
+        if key not in self._slots:
+            self._slots[key] = next(
+                (self.slot(c, a) for c in self.ancestors(cls) for a in self.classes[c].attributes if a.name == attribute),
+                None,
+            )
+        return self._slots[key]
 
     # ------------------------------------------------------------ tables
     @cached_property

@@ -9,10 +9,9 @@ from kdsl import ir
 from kdsl.diagnostics import Diagnostic, Diagnostics
 from kdsl.emit.base import Emitter, register
 from kdsl.emit.sql.dialects import DIALECTS, Dialect
-from kdsl.emit.sql.statements import split
 from kdsl.emit.sql.views import VIEW_NAMES, pose_view, schema_view, world_view
 from kdsl.lower.relational import Relational, check_names, lower, pose_names
-from kdsl.lower.world_rows import world_rows
+from kdsl.lower.world_rows import World, world_rows
 
 
 @dataclass(frozen=True)
@@ -52,12 +51,13 @@ class SqlEmitter(Emitter):
 
     def emit(self, model: ir.Model) -> dict[str, str]:
         rel = lower(model)
+        worlds = [world_rows(rel, scenario) for scenario in model.scenarios]
         out: dict[str, str] = {}
         for d in DIALECTS.values():
             schema = self.schema(rel, d)
             out[f"sql/{d.name}/schema.sql"] = schema.text
-            for scenario in model.scenarios:
-                out[f"sql/{d.name}/{scenario.name}-world.sql"] = self.world(rel, d, scenario, schema.hash)
+            for world in worlds:
+                out[f"sql/{d.name}/{world.scenario}-world.sql"] = self.world(rel, d, world, schema.hash)
         return out
 
     def schema(self, rel: Relational, d: Dialect) -> Schema:
@@ -66,17 +66,18 @@ class SqlEmitter(Emitter):
         poses = pose_view(rel, d, p) if p else None
         name = model_name(rel.model)
         body = self.render("schema.sql.j2", **schema_view(rel, d, poses, name, None))
-        digest = schema_hash(body, d)
+        digest = schema_hash(body)
         return Schema(self.render("schema.sql.j2", **schema_view(rel, d, poses, name, digest)), digest)
 
-    def world(self, rel: Relational, d: Dialect, scenario: ir.Scenario, digest: str) -> str:
-        return self.render("world.sql.j2", **world_view(rel, d, world_rows(rel, scenario), digest))
+    def world(self, rel: Relational, d: Dialect, world: World, digest: str) -> str:
+        return self.render("world.sql.j2", **world_view(rel, d, world, digest))
 
 
 def model_name(model: ir.Model) -> str:
     return model.ontology.name if model.ontology else "model"
 
 
-def schema_hash(script: str, d: Dialect) -> str:
-    statements = [s.text for s in split(script, d) if not s.framing]
-    return hashlib.sha256("\n;\n".join(statements).encode("utf-8")).hexdigest()
+def schema_hash(script: str) -> str:
+    """SHA-256 of the script without its comment lines (the emitter writes only whole-line comments)."""
+    lines = [line for line in script.splitlines() if line and not line.startswith("--")]
+    return hashlib.sha256("\n".join(lines).encode("utf-8")).hexdigest()
