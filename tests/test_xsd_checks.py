@@ -143,6 +143,13 @@ def test_xml_root_setting_must_name_a_concrete_class(tmp_path: Path) -> None:
     assert xsd_check(tmp_path, text) == [("error", "KD120", line_of(text, "xml_root"))]
 
 
+def test_types_without_an_xsd_counterpart(tmp_path: Path) -> None:
+    text = CLASSES + "type Money = currency > 0\nclass Bin is Solid\n    Size: decimel\n    Owner: ref Persn\n"
+    found = xsd_check(tmp_path, text)
+    assert found == [("error", "KD101", line_of(text, "type Money")), ("error", "KD101", line_of(text, "Size: decimel")),
+                     ("error", "KD101", line_of(text, "Owner: ref Persn"))]
+
+
 def test_an_attribute_called_name_collides_with_the_name_element(tmp_path: Path) -> None:
     text = CLASSES + "class Bin is Solid\n    Name: string\n"
     assert ("error", "KD304", line_of(text, "Name: string")) in xsd_check(tmp_path, text)

@@ -16,7 +16,7 @@ from kdsl import ir
 from kdsl.diagnostics import Diagnostics, did_you_mean
 from kdsl.emit.xml_text import NCNAME, NMTOKEN, has_forbidden_chars, scalar_text
 from kdsl.emit.xml_world import place_world, values_of
-from kdsl.lower.xml_model import NAME_ELEMENT, ROOT_SETTING, XmlModel, type_name
+from kdsl.lower.xml_model import BUILTINS, NAME_ELEMENT, ROOT_SETTING, XmlModel, type_name
 
 _INTEGER_MIN = {"positiveInteger": 1, "nonNegativeInteger": 0, "unsignedLong": 0, "unsignedInt": 0,
                 "unsignedShort": 0, "unsignedByte": 0}  # fmt: skip
@@ -59,8 +59,15 @@ def _check_type_names(xm: XmlModel, diags: Diagnostics) -> None:
         if first is not node:
             diags.error("KD304", f"'{node.name}' and '{first.name}' both become the XML Schema type {tname}",  # type: ignore[attr-defined]
                         node.span, hint="rename one of them")
+    known = list(xm.classes) + list(xm.types) + sorted(BUILTINS)
+    for t in xm.types.values():
+        if xm.builtin_of(t.name) is None:
+            diags.error("KD101", f"type {t.name} rests on '{t.base}', which is no XML Schema built-in type", t.span,
+                        hint=did_you_mean(t.base, known))
     for c in xm.classes.values():
         for a in c.attributes:
+            if xm.kind(a) == "unknown" or (a.ref and a.type not in xm.classes):
+                diags.error("KD101", f"{c.name}.{a.name} has the unknown type '{a.type}'", a.span, hint=did_you_mean(a.type, known))
             if a.name == NAME_ELEMENT:
                 diags.error("KD304", f"attribute {c.name}.{NAME_ELEMENT} collides with the Name element every XML object has",
                             a.span, hint="the name of an instance is written before its class; rename the attribute")
