@@ -10,6 +10,7 @@ located at the offending name or value.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from decimal import Decimal
 
@@ -68,6 +69,17 @@ class ActionContext:
         if line is None:
             return None
         return any(a.name == attribute for c in line for a in c.attributes)
+
+
+# XML 1.0 Char (§2.2). A token value is a word: valid as xs:token and as NMTOKEN (XML §2.3),
+# and written bare in the arguments text (kdsl/crcl/template.py reads it back as a token).
+_XML_CHAR = re.compile("^[\t\n\r\u0020-\ud7ff\ue000-\ufffd\U00010000-\U0010ffff]*$")
+TOKEN_WORD = re.compile(r"^[A-Za-z_][A-Za-z0-9_.:-]*$")
+_XML_HINT = "control characters other than tab and line breaks cannot be written in CRCL XML"
+
+
+def xml_text(text: str) -> bool:
+    return bool(_XML_CHAR.match(text))
 
 
 def fits_double(d: Decimal) -> bool:
@@ -265,6 +277,9 @@ class _Translator:
                 return v.value
         elif kind == "string":
             if isinstance(v, ir.String):
+                if not xml_text(v.value):
+                    self.error("KD402", f"{where} holds a character XML cannot carry", span, hint=_XML_HINT)
+                    return None
                 bad = [p for p in placeholders(v.value) if p not in self.ctx.params]
                 for p in bad:
                     self.error(
@@ -291,10 +306,16 @@ class _Translator:
                 hint=did_you_mean(word, spec.values) if isinstance(word, str) else None,
             )
             return None
-        if isinstance(v, ir.Ref):
-            return Token(v.name)
-        if isinstance(v, ir.String) and v.value and not any(c.isspace() for c in v.value):
-            return Token(v.value)
+        if isinstance(v, (ir.Ref, ir.String)):
+            word = v.name if isinstance(v, ir.Ref) else v.value
+            if not TOKEN_WORD.match(word) or word in ("true", "false"):
+                self.error(
+                    "KD402",
+                    f"{where} must be a word: a letter or '_', then letters, digits, '.', '-', '_' or ':'",
+                    span,
+                )
+                return None
+            return Token(word)
         if isinstance(v, ir.Call) and v.name == "name" and len(v.args) == 1 and isinstance(v.args[0].value, ir.Ref):
             p = v.args[0].value
             if p.name not in self.ctx.params:

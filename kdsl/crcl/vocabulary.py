@@ -78,6 +78,7 @@ class ArgSpec:
     repeat: bool = False  # may be given more than once
     last: bool = False  # of a split element: the final occurrence
     default: object = None  # value when omitted (None: required)
+    type_name: str = ""  # the XSD type of the value (NMTOKEN, FractionType, ...)
 
     def describe(self) -> str:
         """The expected value, for messages: 'a number >= 0 and <= 1'."""
@@ -145,6 +146,7 @@ def _simple_arg(name: str, e: ElementSpec, variant: str = "") -> ArgSpec:
         bounds=REFINEMENTS.get((e.name, variant), e.bounds),
         values=e.values,
         default=DEFAULTS.get(e.name),
+        type_name=e.type_name,
     )
 
 
@@ -157,12 +159,15 @@ def _args_of(e: ElementSpec) -> list[ArgSpec]:
             leaf = _simple_arg(snake(v.leaf.name), v.leaf, v.xsi_type)
             bounds = REFINEMENTS.get((e.name, v.xsi_type), leaf.bounds)
             out.append(
-                ArgSpec(leaf.name, e.name, leaf.kind, bounds, leaf.values, variant=v.xsi_type, leaf=v.leaf.name)
+                ArgSpec(
+                    leaf.name, e.name, leaf.kind, bounds, leaf.values,
+                    variant=v.xsi_type, leaf=v.leaf.name, type_name=v.leaf.type_name,
+                )
             )
         return out
     if e.name in SPLIT:
         return [
-            ArgSpec(name, e.name, e.kind, e.bounds, e.values, repeat=repeat, last=not repeat)
+            ArgSpec(name, e.name, e.kind, e.bounds, e.values, repeat=repeat, last=not repeat, type_name=e.type_name)
             for name, repeat in SPLIT[e.name]
         ]
     return [_simple_arg(ELEMENT_ALIASES.get(e.name, snake(e.name)), e)]
