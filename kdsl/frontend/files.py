@@ -151,8 +151,35 @@ def assemble(items: Iterable, diags: Diagnostics) -> ir.Model:
     return ir.Model(ontology=ontology, **{k: tuple(v) for k, v in fields.items()})
 
 
+def merge_repeated(slots: tuple[ir.Slot, ...]) -> tuple[ir.Slot, ...]:
+    """One slot per attribute: ``A: x`` written twice is the list ``A: [x, y]``.
+
+    A many-valued attribute may be spelled as repeated lines or as a list (in the DSL, a list
+    in YAML); the IR keeps one canonical form so both spellings compare equal.
+    """
+    order: list[str] = []
+    groups: dict[str, list[ir.Slot]] = {}
+    for s in slots:
+        if s.attribute not in groups:
+            order.append(s.attribute)
+            groups[s.attribute] = []
+        groups[s.attribute].append(s)
+    out = []
+    for attr in order:
+        group = groups[attr]
+        if len(group) == 1:
+            out.append(group[0])
+            continue
+        items: list[ir.Value] = []
+        for s in group:
+            items.extend(s.value.items if isinstance(s.value, ir.ListValue) else (s.value,))
+        out.append(ir.Slot(attribute=attr, value=ir.ListValue(items=tuple(items), span=group[0].value.span), span=group[0].span))
+    return tuple(out)
+
+
 def name_nested_instances(scenario: ir.Scenario) -> ir.Scenario:
-    """Give every unnamed nested instance the name ``<parent>_<Attribute>[_<n>]``.
+    """Give every unnamed nested instance the name ``<parent>_<Attribute>[_<n>]``,
+    after merging repeated attribute lines into one list value (``merge_repeated``).
 
     Names are needed by every target (XML ``Name``, SQL ``_NAME`` keys, OWL individuals);
     deriving them from the path keeps them stable and the same for both front ends.
@@ -169,7 +196,9 @@ def name_nested_instances(scenario: ir.Scenario) -> ir.Scenario:
 
     def fix_instance(inst: ir.Instance, default: str) -> ir.Instance:
         name = inst.name or default
-        slots = tuple(s.model_copy(update={"value": fix_value(s.value, f"{name}_{s.attribute}")}) for s in inst.slots)
+        slots = tuple(
+            s.model_copy(update={"value": fix_value(s.value, f"{name}_{s.attribute}")}) for s in merge_repeated(inst.slots)
+        )
         return inst.model_copy(update={"name": name, "slots": slots})
 
     world = tuple(fix_instance(i, i.name) for i in scenario.world)
