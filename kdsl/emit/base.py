@@ -98,7 +98,7 @@ def finish(text: str) -> str:
 def format_number(value: Decimal | int | float) -> str:
     """Plain decimal notation, no exponent, no trailing zeros: 0.7, 100, -0.0005."""
     d = Decimal(str(value)) if not isinstance(value, Decimal) else value
-    if d == d.to_integral_value():
-        return str(int(d))
-    text = format(d.normalize(), "f")
-    return text
+    text = format(d, "f")  # exact: no rounding to the decimal context's precision
+    if "." in text:
+        text = text.rstrip("0").rstrip(".")
+    return "0" if text in ("-0", "") else text

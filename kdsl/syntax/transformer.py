@@ -44,6 +44,14 @@ class _TypedName:
 
 
 @dataclass
+class _ListSyntax:
+    """``[v, ...]``: items are converted once the context (command or world) is known."""
+
+    items: tuple
+    span: ir.Span
+
+
+@dataclass
 class _Section:
     kind: str
     items: tuple
@@ -136,7 +144,7 @@ class ToIR(Transformer):
         return [i for i in items if i is not None]
 
     def import_stmt(self, meta: Meta, c: list) -> ImportStmt:
-        return ImportStmt(unquote(c[0]), self._span(meta))
+        return ImportStmt(unquote(c[0]), self._tspan(c[0]))  # the quoted path: where a caret helps
 
     def doc(self, meta: Meta, c: list) -> "_Doc":
         return _Doc(unquote(c[0]))
@@ -361,7 +369,7 @@ class ToIR(Transformer):
         if isinstance(v, _TypedName):
             self.diags.error("KD010", f"'{v.cls} {v.name}' is not an expression", v.span)
             return ir.Ref(name=v.name, span=v.span)
-        if isinstance(v, ir.ListValue):
+        if isinstance(v, _ListSyntax):
             return ir.ListValue(items=tuple(self._expr_value(i) for i in v.items), span=v.span)
         return v
 
@@ -493,7 +501,7 @@ class ToIR(Transformer):
             return ir.Instance(name=v.name or "", cls=v.head, slots=tuple(slots), span=v.span)
         if isinstance(v, _TypedName):
             return ir.Instance(name=v.name, cls=v.cls, span=v.span)
-        if isinstance(v, ir.ListValue):
+        if isinstance(v, _ListSyntax):
             return ir.ListValue(items=tuple(self._world_value(i) for i in v.items), span=v.span)
         return v
 
@@ -517,8 +525,8 @@ class ToIR(Transformer):
         head, name, args = c
         return _CallSyntax(str(head), str(name) if name is not None else None, tuple(args or ()), self._span(meta))
 
-    def list(self, meta: Meta, c: list) -> ir.ListValue:
-        return ir.ListValue(items=tuple(x for x in c if x is not None), span=self._span(meta))
+    def list(self, meta: Meta, c: list) -> "_ListSyntax":
+        return _ListSyntax(tuple(x for x in c if x is not None), self._span(meta))
 
     # ------------------------------------------------------------ use cases and settings
     def usecase_def(self, meta: Meta, c: list) -> ir.UseCase:
