@@ -87,9 +87,9 @@ def load_world(
             else:
                 _in_steps(conn, db, rel, schema if created else [], world, drop, (schema_path, world_path))
     except _Failed as f:
+        where = f" at line {f.statement.line} of {f.script}" if f.statement.line else ""
         raise DbError(
-            f"loading scenario {scenario} into {db.shown} failed at line {f.statement.line} of {f.script}: "
-            f"{_first_line(f.error)}",
+            f"loading scenario {scenario} into {db.shown} failed{where}: {_first_line(f.error)}",
             hint="the database is unchanged",
         ) from None
     except DbError:
@@ -167,7 +167,7 @@ def _verify(conn: Connection, db: Database, rel: Relational, script: str) -> Non
             raise _Failed(
                 script,
                 Statement(sql, 0),
-                DbError(f"{fk.table}.{fk.column} names '{dangling[0]}', which is not a {fk.target}"),
+                DbError(f"{fk.table}.{fk.column} names '{dangling[0]}', which is no {fk.target}"),
             )
 
 
@@ -222,7 +222,12 @@ def _unique(names) -> list[str]:  # type: ignore[no-untyped-def]
 
 
 def _first_line(e: BaseException) -> str:
-    text = str(getattr(e, "message", None) or e).strip()
+    """The database's own message: pymysql errors carry (code, message), others a text."""
+    args = getattr(e, "args", ())
+    if len(args) == 2 and isinstance(args[0], int):
+        text = f"{args[1]} (error {args[0]})"
+    else:
+        text = str(getattr(e, "message", None) or e).strip()
     return text.splitlines()[0] if text else type(e).__name__
 
 

@@ -361,7 +361,7 @@ def meta_tables() -> list[Table]:
             "meta",
             (Column("schema_hash", "name", False), Column("model", "text", False)),
             ("schema_hash",),
-            doc="The version of this schema: the SHA-256 of its statements, and the model it was made from.",
+            doc="The version of this schema: the SHA-256 of its text without comments, and the model it was made from.",
         ),
         Table(
             OBJECT_TABLE,
@@ -419,11 +419,9 @@ def check_names(rel: Relational, reserved: Sequence[str] = ()) -> list[NameClash
         if key.startswith(META_PREFIX) and t.kind != "extra":
             found.append(NameClash(f"the SQL table name '{t.name}' is reserved for kdsl's own tables", t.span))
         elif key in seen:
-            other = seen[key]
-            what = "kdsl's own table" if other.span is None and other.kind == "extra" else f"the table '{other.name}'"
             found.append(
                 NameClash(
-                    f"the SQL table '{t.name}' clashes with {what}",
+                    f"the SQL table of {_describe(t)} clashes with {_describe(seen[key])}",
                     t.span,
                     hint="SQL compares names without case; rename one of them",
                 )
@@ -451,6 +449,16 @@ def check_names(rel: Relational, reserved: Sequence[str] = ()) -> list[NameClash
                 )
             cols.setdefault(c.name.lower(), c.name)
     return found
+
+
+def _describe(t: Table) -> str:
+    if t.kind == "class":
+        return f"class {t.cls} ('{t.name}')"
+    if t.kind == "link":
+        return f"{t.cls}.{t.attribute} ('{t.name}')"
+    if t.span is None and t.kind == "extra" and not t.columns:
+        return f"kdsl's own view '{t.name}'"
+    return f"the table '{t.name}'"
 
 
 def _attribute_span(rel: Relational, table: Table, column: Column) -> ir.Span | None:
