@@ -58,6 +58,7 @@ def read_yaml(path: Path, text: str, diags: Diagnostics) -> FileItems:
             doc.error(f.key, f"section '{f.name}' appears twice in this file", "merge the two into one")
             continue
         seen.add(f.name)
+        reader._section_key = f.key
         getattr(reader, "section_" + f.name)(f.value)
     return out
 
@@ -69,6 +70,7 @@ class _Reader:
         self.doc = doc
         self.out = out
         self.ir = ToIR(doc.file, doc.diags)
+        self._section_key: Node | None = None
 
     # ------------------------------------------------------------ helpers
     def fragment(self, node: Node, rule: str, what: str, prefix: str = ""):
@@ -86,11 +88,11 @@ class _Reader:
         items = self.doc.items(node, what) or ()
         return tuple(x for x in (self.fragment(i, rule, what) for i in items) if x is not None)
 
-    def entries(self, node: Node, what: str) -> list[tuple[str, Field]]:
+    def entries(self, node: Node, what: str, noun: str) -> list[tuple[str, Field]]:
         """The named entries of a section: ``Name: definition`` with valid names."""
         out = []
         for f in self.doc.mapping(node, what) or ():
-            name = self.doc.name_of(f.key, f"a name in {what}")
+            name = self.doc.name_of(f.key, noun)
             if name is not None:
                 out.append((name, f))
         return out
@@ -139,7 +141,7 @@ class _Reader:
                 self.out.imports.append((path, self.doc.span(item)))
 
     def section_ontology(self, node: Node) -> None:
-        fields = self.doc.fields(node, "the ontology header", ("name", "doc", "units", "namespace", "version"), ("name",))
+        fields = self.doc.fields(node, "the ontology header", ("name", "doc", "units", "namespace", "version"), ("name",), owner=self._section_key)
         if not fields or "name" not in fields:
             return
         name_node = fields["name"].value
@@ -166,7 +168,7 @@ class _Reader:
 
     # ------------------------------------------------------------ simple types
     def section_types(self, node: Node) -> None:
-        for name, f in self.entries(node, "types"):
+        for name, f in self.entries(node, "types", "a type"):
             span = self.doc.span(f.key)
             value = f.value
             if isinstance(value, SequenceNode):
@@ -187,12 +189,12 @@ class _Reader:
                 self._enum(name, fields["enum"].value, doc, span)
 
     def section_enums(self, node: Node) -> None:
-        for name, f in self.entries(node, "enums"):
+        for name, f in self.entries(node, "enums", "an enumeration"):
             span = self.doc.span(f.key)
             if isinstance(f.value, SequenceNode):
                 self._enum(name, f.value, None, span)
                 continue
-            fields = self.doc.fields(f.value, f"enumeration '{name}'", ("values", "doc"), ("values",), hint="write 'Name: [a, b, c]'")
+            fields = self.doc.fields(f.value, f"enumeration '{name}'", ("values", "doc"), ("values",), hint="write 'Name: [a, b, c]'", owner=f.key)
             if fields and "values" in fields:
                 self._enum(name, fields["values"].value, self.doc_of(fields, f"enumeration '{name}'"), span)
 
@@ -207,14 +209,14 @@ class _Reader:
 
     # ------------------------------------------------------------ classes
     def section_classes(self, node: Node) -> None:
-        for name, f in self.entries(node, "classes"):
+        for name, f in self.entries(node, "classes", "a class"):
             what = f"class '{name}'"
             fields = self.doc.fields(f.value, what, ("is", "abstract", "doc", "attributes"))
             if fields is None:
                 continue
             attrs = []
             if "attributes" in fields:
-                for aname, af in self.entries(fields["attributes"].value, f"the attributes of {what}"):
+                for aname, af in self.entries(fields["attributes"].value, f"the attributes of {what}", "an attribute"):
                     attr = self._attribute(aname, af)
                     if attr is not None:
                         attrs.append(attr)
@@ -233,7 +235,7 @@ class _Reader:
         what = f"attribute '{name}'"
         spec, doc = f.value, None
         if isinstance(spec, MappingNode) or is_null(spec):
-            fields = self.doc.fields(spec, what, ("type", "doc"), ("type",))
+            fields = self.doc.fields(spec, what, ("type", "doc"), ("type",), owner=f.key)
             if not fields or "type" not in fields:
                 return None
             spec, doc = fields["type"].value, self.doc_of(fields, what)
@@ -244,7 +246,7 @@ class _Reader:
 
     # ------------------------------------------------------------ predicates, relations, functions
     def section_predicates(self, node: Node) -> None:
-        for name, f in self.entries(node, "predicates"):
+        for name, f in self.entries(node, "predicates", "a predicate"):
             what = f"predicate '{name}'"
             fields = self.doc.fields(f.value, what, ("params", "doc", "holds when"))
             if fields is None:
@@ -261,9 +263,9 @@ class _Reader:
             )
 
     def section_relations(self, node: Node) -> None:
-        for name, f in self.entries(node, "relations"):
+        for name, f in self.entries(node, "relations", "a relation"):
             what = f"relation '{name}'"
-            fields = self.doc.fields(f.value, what, ("params", "formula", "doc"), ("formula",))
+            fields = self.doc.fields(f.value, what, ("params", "formula", "doc"), ("formula",), owner=f.key)
             if not fields or "formula" not in fields:
                 continue
             formula = self.fragment(fields["formula"].value, "formula", f"the formula of {what}")
@@ -280,7 +282,7 @@ class _Reader:
             )
 
     def section_functions(self, node: Node) -> None:
-        for name, f in self.entries(node, "functions"):
+        for name, f in self.entries(node, "functions", "a function"):
             what = f"function '{name}'"
             fields = self.doc.fields(f.value, what, ("params", "doc"))
             if fields is None:
@@ -297,7 +299,7 @@ class _Reader:
     # ------------------------------------------------------------ actions
     def section_actions(self, node: Node) -> None:
         keys = ("params", "doc", "requires", "effects", "robot commands", "failures")
-        for name, f in self.entries(node, "actions"):
+        for name, f in self.entries(node, "actions", "an action"):
             what = f"action '{name}'"
             fields = self.doc.fields(f.value, what, keys)
             if fields is None:
@@ -350,15 +352,15 @@ class _Reader:
 
     # ------------------------------------------------------------ scenarios
     def section_scenarios(self, node: Node) -> None:
-        for name, f in self.entries(node, "scenarios"):
+        for name, f in self.entries(node, "scenarios", "a scenario"):
             what = f"scenario '{name}'"
             fields = self.doc.fields(f.value, what, ("doc", "objects", "init", "goal", "world"))
             if fields is None:
                 continue
             world = []
             if "world" in fields:
-                for iname, inf in self.entries(fields["world"].value, f"the world of {what}"):
-                    inst = self._instance(inf.value, iname, self.doc.span(inf.key), 0)
+                for iname, inf in self.entries(fields["world"].value, f"the world of {what}", "a world instance"):
+                    inst = self._instance(inf.value, iname, inf.key, 0)
                     if inst is not None:
                         world.append(inst)
             self.out.items.append(
@@ -395,18 +397,19 @@ class _Reader:
                 out.append(ir.ObjectDecl(name=name, type=type_, span=span))
         return tuple(out)
 
-    def _instance(self, node: Node, name: str, span: ir.Span, depth: int) -> ir.Instance | None:
+    def _instance(self, node: Node, name: str, key: Node, depth: int) -> ir.Instance | None:
         """A top-level world instance: ``name: Class`` or ``name: {class: Class, Attr: value, ...}``."""
+        span = self.doc.span(key)
         if isinstance(node, ScalarNode) and not is_null(node):
             cls = self.doc.name_of(node, f"the class of {name}")
             return ir.Instance(name=name, cls=cls, span=span) if cls is not None else None
         if not isinstance(node, MappingNode):
             self.doc.wrong_kind(node, "a class name or a mapping with 'class:'", f"world instance '{name}'")
             return None
-        built = self._nested(node, depth, top=name)
+        built = self._nested(node, depth, top=name, owner=key)
         return built.model_copy(update={"name": name, "span": span}) if built is not None else None
 
-    def _nested(self, node: MappingNode, depth: int, top: str | None = None) -> ir.Instance | None:
+    def _nested(self, node: MappingNode, depth: int, top: str | None = None, owner: Node | None = None) -> ir.Instance | None:
         what = f"world instance '{top}'" if top else "a nested instance"
         if depth > MAX_DEPTH:
             self.doc.error(node, f"instances are nested deeper than {MAX_DEPTH} levels", code="KD009")
@@ -425,14 +428,15 @@ class _Reader:
                     self.doc.error(f.key, f"the name of {what} is its key; 'name' is only for nested instances", "an attribute called 'name' goes under 'slots:'")
                 name_node = f.value
             elif f.name == "slots":
-                slots.extend(self._slot_block(f.value, depth, what))
+                for sf in self.doc.mapping(f.value, f"the slots of {what}", hint="'slots' holds 'Attribute: value' lines") or ():
+                    slots.extend(self._slot(sf, depth))
             elif f.name in given:
-                self.doc.error(f.key, f"'{f.name}' appears twice in {what}", "give several values as a list under one key, or write the slots as a list under 'slots:'")
+                self.doc.error(f.key, f"'{f.name}' appears twice in {what}", "give the attribute several values as a list: 'Attr: [a, b]' or one '- item' per line")
             else:
                 given.add(f.name)
                 slots.extend(self._slot(f, depth))
         if cls_node is None:
-            self.doc.error(node, f"{what} needs 'class'", "a world instance names its class: 'class: PoseLocation'")
+            self.doc.error(owner or node, f"{what} needs 'class'", "a world instance names its class: 'class: PoseLocation'")
             return None
         cls = self.doc.name_of(cls_node, f"the class of {what}")
         name = self.doc.name_of(name_node, f"the name of {what}") if name_node is not None and not top else ""
@@ -440,36 +444,12 @@ class _Reader:
             return None
         return ir.Instance(name=name, cls=cls, slots=tuple(slots), span=self.doc.span(cls_node))
 
-    def _slot_block(self, node: Node, depth: int, what: str) -> list[ir.Slot]:
-        """``slots:`` — a mapping, or a list of one-entry mappings (any order, repeats, reserved names)."""
-        if not isinstance(node, SequenceNode):
-            return [s for f in self.doc.mapping(node, f"the slots of {what}") or () for s in self._slot(f, depth)]
-        out = []
-        for item in self.doc.sequence(node, f"the slots of {what}") or ():
-            pair = self.doc.mapping(item, f"a slot of {what}", hint="write each slot as '- Attribute: value'")
-            if pair is not None and len(pair) != 1:
-                self.doc.error(item, f"a slot of {what} is one 'Attribute: value' entry")
-                continue
-            for f in pair or ():
-                out.extend(self._slot(f, depth))
-        return out
-
     def _slot(self, f: Field, depth: int) -> list[ir.Slot]:
-        """``Attr: value``; a list of instances gives the attribute one slot per instance."""
         attr = self.doc.name_of(f.key, "an attribute")
-        span = self.doc.span(f.key)
-        node = f.value
-        if isinstance(node, SequenceNode) and node.value and all(isinstance(i, MappingNode) for i in node.value):
-            if not self.doc.first_visit(node):
-                return []
-            values = [self._nested(i, depth + 1) for i in node.value]
-            if attr is None:
-                return []
-            return [ir.Slot(attribute=attr, value=v, span=span) for v in values if v is not None]
-        value = self._value(node, depth + 1, f"the value of {f.name}")
+        value = self._value(f.value, depth + 1, f"the value of {f.name}")
         if attr is None or value is None:
             return []
-        return [ir.Slot(attribute=attr, value=value, span=span)]
+        return [ir.Slot(attribute=attr, value=value, span=self.doc.span(f.key))]
 
     def _value(self, node: Node, depth: int, what: str) -> ir.Value | None:
         """A world or setting value: a quoted text, a number, true/false, a name, a list, an instance."""
@@ -479,12 +459,7 @@ class _Reader:
             if depth > MAX_DEPTH:
                 self.doc.error(node, f"lists are nested deeper than {MAX_DEPTH} levels", code="KD009")
                 return None
-            items = []
-            for i in self.doc.sequence(node, what) or ():
-                if isinstance(i, MappingNode):
-                    self.doc.error(i, f"{what} is a list of values, which cannot hold an instance", "a list of instances gives an attribute several values: write only instances in it")
-                    continue
-                items.append(self._value(i, depth + 1, what))
+            items = [self._value(i, depth + 1, what) for i in self.doc.sequence(node, what) or ()]
             return ir.ListValue(items=tuple(i for i in items if i is not None), span=self.doc.span(node))
         if is_quoted(node):
             return ir.String(value=node.value, span=self.doc.span(node))
@@ -503,7 +478,7 @@ class _Reader:
 
     # ------------------------------------------------------------ use cases and settings
     def section_usecases(self, node: Node) -> None:
-        for name, f in self.entries(node, "usecases"):
+        for name, f in self.entries(node, "usecases", "a use case"):
             what = f"use case '{name}'"
             fields = self.doc.fields(f.value, what, ("title", "doc", "actors", "scenarios", "steps"))
             if fields is None:
@@ -521,7 +496,7 @@ class _Reader:
             )
 
     def section_settings(self, node: Node) -> None:
-        for name, f in self.entries(node, "settings"):
-            value = self._value(f.value, 0, f"setting '{name}'")
+        for name, f in self.entries(node, "settings", "a setting"):
+            value = self._value(f.value, 0, f"the value of setting '{name}'")
             if value is not None:
                 self.out.items.append(ir.Setting(name=name, value=value, span=self.doc.span(f.key)))

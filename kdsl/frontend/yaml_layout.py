@@ -228,7 +228,7 @@ class Writer:
             self.entry(e, 0)
         return "\n".join(self.lines) + "\n"
 
-    def entry(self, e: Entry, indent: int, lead: str | None = None) -> None:
+    def entry(self, e: Entry, indent: int, lead: str | None = None, trail: str = "") -> None:
         """``key: value`` at ``indent``; ``lead`` replaces the indentation (``- `` of a list item)."""
         pad = " " * indent
         prefix = (lead if lead is not None else pad) + _key(e.key) + ":"
@@ -236,7 +236,7 @@ class Writer:
             self._before(e.node, pad)
         v = e.value
         if isinstance(v, Scalar):
-            trail = self._trailing(e.node)
+            trail = trail or self._trailing(e.node)
             folded = None if trail else wrapped(v, len(prefix) + 1, indent + 2)
             if folded:
                 self.lines.append(f"{prefix} {folded[0]}")
@@ -244,8 +244,8 @@ class Writer:
             else:
                 self.lines.append(f"{prefix} {scalar_text(v, False)}{trail}")
             return
-        trail = self._trailing(e.node)
-        if self._one_line(v, len(prefix) + 1 + len(trail)):
+        trail = trail or self._trailing(e.node)
+        if self._one_line(v, len(prefix) + 1):  # a comment may run past the width: it stays on its line
             self.lines.append(f"{prefix} {flow_text(v)}{trail}")
             return
         self.lines.append(prefix + trail)
@@ -289,8 +289,9 @@ class Writer:
             elif self._one_line(item, indent + 2):
                 self.lines.append(f"{pad}- {flow_text(item)}{self._trailing(node)}")
             elif isinstance(item, Mapping):
+                trail = self._trailing(node)
                 for j, e in enumerate(item.entries):
-                    self.entry(e, indent + 2, lead=f"{pad}- " if j == 0 else None)
+                    self.entry(e, indent + 2, lead=f"{pad}- " if j == 0 else None, trail=trail if j == 0 else "")
             else:
                 self.lines.append(f"{pad}-")
                 self.sequence(item, indent + 2)

@@ -20,6 +20,7 @@ from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
 from kdsl import ir
 from kdsl.diagnostics import Diagnostics, did_you_mean
 from kdsl.syntax.parser import Locate, name_pattern
+from kdsl.syntax.transformer import MAX_EXPONENT
 
 _Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml when available: fast, same marks
 
@@ -60,30 +61,50 @@ class YamlDoc:
         self.file = file
         self.text = text
         self.diags = diags
-        self._seen: set[int] = set()
 
     # ------------------------------------------------------------ composing
     def compose(self) -> Node | None:
         """The root node, or None for an empty file or a YAML syntax error (KD011)."""
         try:
-            return yaml.compose(self.text, Loader=_Loader)
+            root = yaml.compose(self.text, Loader=_Loader)
+            return root if not self._aliases() else None
         except yaml.MarkedYAMLError as e:
             mark = e.problem_mark or e.context_mark
             problem = e.problem or e.context or "invalid YAML"
             span = self._mark_span(mark) if mark is not None else None
-            self.diags.error("KD011", _yaml_message(problem, e.context), span, hint=_yaml_hint(problem, span, self.text))
+            char = self.text[mark.index] if mark is not None and mark.index < len(self.text) else ""
+            self.diags.error("KD011", _yaml_message(problem, e.context), span, hint=_yaml_hint(problem, e.context, char))
         except yaml.reader.ReaderError as e:
             line, col = self._index_position(e.position)
             span = ir.Span(file=self.file, line=line, column=col, end_line=line, end_column=col + 1)
-            self.diags.error("KD011", f"character {e.character!r} is not allowed in YAML", span, hint="remove it, or write it in a double-quoted string as an escape")
+            ch = chr(e.character) if isinstance(e.character, int) else str(e.character)
+            self.diags.error("KD011", f"character {ch!r} (U+{ord(ch[:1] or ' '):04X}) is not allowed in YAML", span, hint="remove it, or write it as an escape in a double-quoted string")
         except yaml.YAMLError as e:  # pragma: no cover - every YAML error PyYAML raises is one of the above
             self.diags.error("KD011", str(e).splitlines()[0], ir.Span(file=self.file, line=1, column=1))
         except RecursionError:
             self.diags.error("KD009", "the YAML is nested too deeply", ir.Span(file=self.file, line=1, column=1))
         return None
 
+    def _aliases(self) -> bool:
+        """Refuse anchors and aliases (``&a`` ... ``*a``): each use of an alias is a KD012."""
+        if "*" not in self.text:
+            return False
+        found = False
+        for event in yaml.parse(self.text, Loader=_Loader):
+            if isinstance(event, yaml.AliasEvent):
+                found = True
+                s, e = event.start_mark, event.end_mark
+                span = ir.Span(file=self.file, line=s.line + 1, column=s.column + 1, end_line=e.line + 1, end_column=e.column + 1)
+                self.diags.error("KD012", f"alias '*{event.anchor}' repeats another node", span, hint="kdsl models do not use YAML anchors and aliases; write the value out")
+        return found
+
     def _mark_span(self, mark) -> ir.Span:
+        """The position of a YAML error; past the end of the text, the end of its last line."""
+        lines = self.text.split("\n")
         line, col = mark.line + 1, mark.column + 1
+        while line > 1 and (line > len(lines) or not lines[line - 1].strip()):
+            line -= 1
+            col = len(lines[line - 1].rstrip()) + 1 if line <= len(lines) else 1
         return ir.Span(file=self.file, line=line, column=col, end_line=line, end_column=col + 1)
 
     def _index_position(self, index: int) -> tuple[int, int]:
@@ -119,8 +140,8 @@ class YamlDoc:
             elif node.style in ("'", '"') and raw[1:-1] == value:
                 shift = 1
             if shift is not None:
-                last = max(len(value) - 1, 0)
-                return lambda off: (line0, col0 + shift + min(max(off - prefix, 0), last))
+                end = len(value)
+                return lambda off: (line0, col0 + shift + min(max(off - prefix, 0), end))
         positions = self._align(value, raw, line0, col0)
 
         def general(off: int) -> tuple[int, int]:
@@ -142,6 +163,7 @@ class YamlDoc:
         where.append((line, col))
         out: list[tuple[int, int]] = []
         j = 0
+        last = (line0, col0)
         for ch in value:
             if ch.isspace():
                 out.append(where[min(j, len(where) - 1)])
@@ -151,8 +173,10 @@ class YamlDoc:
                 out.append(where[min(j, len(where) - 1)])
             else:
                 out.append(where[k])
+                last = where[k + 1] if where[k + 1][0] == where[k][0] else (where[k][0], where[k][1] + 1)
                 j = k + 1
-        return out or [where[0]]
+        out.append(last)  # just after the text (where 'ends too early' points)
+        return out
 
     # ------------------------------------------------------------ errors
     def error(self, node: Node | None, message: str, hint: str | None = None, code: str = "KD012") -> None:
@@ -162,23 +186,12 @@ class YamlDoc:
         self.error(node, f"{what} must be {expected}, not {kind_word(node)}", hint)
 
     # ------------------------------------------------------------ reading nodes
-    def first_visit(self, node: Node) -> bool:
-        """False for a node met before: an alias (``*name``) repeats its anchor's node."""
-        key = id(node)
-        if key in self._seen:
-            self.error(node, "this node is used a second time through an alias (*)", "kdsl models do not use YAML anchors and aliases; write the value out")
-            return False
-        self._seen.add(key)
-        return True
-
     def mapping(self, node: Node, what: str, hint: str | None = None) -> list[Field] | None:
         """The entries of a mapping (nothing counts as an empty one), or None after a KD012."""
         if is_null(node):
             return []
         if not isinstance(node, MappingNode):
             self.wrong_kind(node, "a mapping (key: value lines)", what, hint)
-            return None
-        if not self.first_visit(node):
             return None
         out = []
         for key, value in node.value:
@@ -195,8 +208,6 @@ class YamlDoc:
         if not isinstance(node, SequenceNode):
             self.wrong_kind(node, "a list", what, hint or "write one '- item' per line, or [a, b]")
             return None
-        if not self.first_visit(node):
-            return None
         return list(node.value)
 
     def items(self, node: Node, what: str) -> list[Node] | None:
@@ -206,9 +217,18 @@ class YamlDoc:
         return self.sequence(node, what)
 
     def fields(
-        self, node: Node, what: str, allowed: Iterable[str], required: Iterable[str] = (), hint: str | None = None
+        self,
+        node: Node,
+        what: str,
+        allowed: Iterable[str],
+        required: Iterable[str] = (),
+        hint: str | None = None,
+        owner: Node | None = None,
     ) -> dict[str, Field] | None:
-        """A mapping with a fixed set of keys: unknown, repeated and missing keys are KD012."""
+        """A mapping with a fixed set of keys: unknown, repeated and missing keys are KD012.
+
+        A missing key is reported at ``owner`` (the key naming the mapping) when given.
+        """
         entries = self.mapping(node, what, hint)
         if entries is None:
             return None
@@ -223,7 +243,7 @@ class YamlDoc:
                 out[f.name] = f
         for key in required:
             if key not in out:
-                self.error(node, f"{what} needs '{key}'", _REQUIRED_HINTS.get(key))
+                self.error(owner if owner is not None else node, f"{what} needs '{key}'", _REQUIRED_HINTS.get(key))
         return out
 
     def text_of(self, node: Node, what: str) -> str | None:
@@ -253,6 +273,9 @@ class YamlDoc:
         number = self.decimal_of(node, what)
         if number is None:
             return None
+        if number.copy_abs() >= 10**9:  # as the DSL: int() of 1e999999999 would take minutes
+            self.error(node, f"{what} {node.value} is too large", code="KD010")
+            return None
         if number != number.to_integral_value():
             self.error(node, f"{what} must be a whole number, not {node.value}", code="KD010")
             return None
@@ -267,10 +290,14 @@ class YamlDoc:
             self.error(node, f"{what} must be a number", f"for example 60{suffix}" if suffix else None)
             return None
         try:
-            return Decimal(text)
+            value = Decimal(text)
         except InvalidOperation:  # pragma: no cover - the pattern admits only valid numerals
             self.error(node, f"{what} must be a number")
             return None
+        if value and abs(value.adjusted()) > MAX_EXPONENT:  # as the DSL: targets write numbers out in full
+            self.error(node, f"number {text} is out of range", f"numbers are between 1e-{MAX_EXPONENT} and 1e{MAX_EXPONENT} in size, as doubles are", code="KD010")
+            return None
+        return value
 
 
 _NUMBER = re.compile(r"-?[0-9]+(\.[0-9]+)?([eE][+-]?[0-9]+)?")
@@ -292,18 +319,21 @@ def _yaml_message(problem: str, context: str | None) -> str:
     return message
 
 
-def _yaml_hint(problem: str, span: ir.Span | None, text: str) -> str | None:
+def _yaml_hint(problem: str, context: str | None, char: str) -> str | None:
     p = problem.lower()
+    c = (context or "").lower()
+    if char == "\t" or "tab" in p:
+        return "indent YAML with spaces, not tabs"
     if "mapping values are not allowed" in p:
         return "a text that contains ': ' must be quoted, for example 'MoveTo(to: pose(kit))'"
-    if "tab" in p:
-        return "indent YAML with spaces"
     if "could not find expected ':'" in p:
         return "every line of a mapping is 'key: value'"
-    if "found character that cannot start any token" in p and span is not None:
+    if "cannot start any token" in p:
         return "a text starting with '@', '`', '%' or '!' must be quoted"
-    if "expected a single document" in p:
+    if "expected a single document" in c or "found another document" in p:
         return "a model file holds one YAML document; remove the second '---'"
-    if "found undefined alias" in p or "found unknown escape" in p:
-        return None
+    if "flow sequence" in c:
+        return "a list opened with '[' needs its closing ']'"
+    if "flow mapping" in c:
+        return "a mapping opened with '{' needs its closing '}'"
     return None

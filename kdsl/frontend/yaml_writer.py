@@ -12,6 +12,7 @@ from __future__ import annotations
 from typing import Iterable
 
 from kdsl import ir
+from kdsl.frontend.files import merge_repeated
 from kdsl.frontend.yaml_layout import Entry, Mapping, Scalar, Seq, Writer, YNode
 from kdsl.frontend.yaml_front import INSTANCE_KEYS
 from kdsl.syntax import printer as p
@@ -65,56 +66,31 @@ def value(v: ir.Value) -> YNode:
     if isinstance(v, ir.String):
         return Scalar(v.value, "string")
     if isinstance(v, ir.ListValue):
-        return Seq([value(i) for i in v.items])
+        return Seq([value(i) for i in v.items], flow=not any(isinstance(i, ir.Instance) for i in v.items), nodes=list(v.items))
     if isinstance(v, ir.Instance):
         return instance(v, nested=True)
     raise TypeError(f"{type(v).__name__} has no YAML spelling outside robot commands")
 
 
 def instance(inst: ir.Instance, nested: bool) -> YNode:
-    """``{class: C, name: n, Attr: value, ...}``; a top-level instance without slots is just ``C``."""
+    """``{class: C, name: n, Attr: value, ...}``; a top-level instance without slots is just ``C``.
+
+    Repeated attribute lines (of a DSL file) are one list, as the IR has them after loading.
+    """
     if not nested and not inst.slots:
         return name(inst.cls)
     m = Mapping()
     m.add("class", name(inst.cls))
     if nested and inst.name:
         m.add("name", name(inst.name))
-    runs = _runs(inst.slots)
-    repeated = [r for r in runs if len(r) > 1]
-    seen: set[str] = set()
-    scattered = False
-    for r in runs:
-        scattered |= r[0].attribute in seen
-        seen.add(r[0].attribute)
-    if scattered or any(not isinstance(s.value, ir.Instance) for r in repeated for s in r):
-        # the general form keeps any order and repeats: one '- Attr: value' per slot
-        pairs = [Mapping([Entry(s.attribute, value(s.value), s)], flow=False) for s in inst.slots]
-        m.add("slots", Seq(pairs, flow=False))
+    slots = merge_repeated(inst.slots)
+    entries = [Entry(s.attribute, value(s.value), s) for s in slots]
+    if any(s.attribute in INSTANCE_KEYS for s in slots):  # these names are taken: the slots go under 'slots'
+        m.add("slots", Mapping(entries, flow=False))
     else:
-        entries = [_run_entry(r) for r in runs]
-        if any(s.attribute in INSTANCE_KEYS for s in inst.slots):  # these names are taken: they go under 'slots'
-            m.add("slots", Mapping(entries, flow=False))
-        else:
-            m.entries.extend(entries)
-    m.flow = len(inst.slots) <= 4 and all(not isinstance(s.value, (ir.Instance, ir.ListValue)) for s in inst.slots)
+        m.entries.extend(entries)
+    m.flow = len(slots) <= 4 and all(not isinstance(s.value, (ir.Instance, ir.ListValue)) for s in slots)
     return m
-
-
-def _runs(slots: Iterable[ir.Slot]) -> list[list[ir.Slot]]:
-    runs: list[list[ir.Slot]] = []
-    for s in slots:
-        if runs and runs[-1][0].attribute == s.attribute:
-            runs[-1].append(s)
-        else:
-            runs.append([s])
-    return runs
-
-
-def _run_entry(run: list[ir.Slot]) -> Entry:
-    """One slot is ``Attr: value``; several instances of one attribute are a list under it."""
-    if len(run) == 1:
-        return Entry(run[0].attribute, value(run[0].value), run[0])
-    return Entry(run[0].attribute, Seq([value(s.value) for s in run], flow=False, nodes=list(run)))
 
 
 # ------------------------------------------------------------------ definitions
@@ -209,9 +185,9 @@ def failure(f: ir.FailureMode) -> Mapping:
         m.add("causes", Seq([text(c) for c in f.causes], flow=False))
     if f.effects:
         effects = [Mapping([Entry("effect", text(e.description)), Entry("severity", Scalar(str(e.severity), "plain"))]) for e in f.effects]
-        m.add("effects", Seq(effects, flow=False))
+        m.add("effects", Seq(effects, flow=False, nodes=list(f.effects)))
     if f.detected_by:
-        m.add("detected by", Seq([dsl(p.detector(d)) for d in f.detected_by]))
+        m.add("detected by", Seq([dsl(p.detector(d)) for d in f.detected_by]), f.detected_by[0])
     m.add("contingency", name(f.contingency) if f.contingency is not None else None)
     return m
 

@@ -314,7 +314,10 @@ def _scenario(out: _Lines, s: ir.Scenario) -> None:
 def _slots(out: _Lines, slots: Iterable[ir.Slot], depth: int) -> None:
     for slot in slots:
         v = slot.value
-        if isinstance(v, ir.Instance) and v.slots and not _inline(v):
+        if isinstance(v, ir.ListValue) and len(v.items) > 1 and all(isinstance(i, ir.Instance) for i in v.items):
+            # a list of instances reads best as one line (or block) per value; loading merges them back
+            _slots(out, [ir.Slot(attribute=slot.attribute, value=i, span=slot.span) for i in v.items], depth)
+        elif isinstance(v, ir.Instance) and v.slots and not _inline(v):
             out.add(depth, f"{slot.attribute}: {v.cls}" + (f" {v.name}" if v.name else ""), slot)
             _slots(out, v.slots, depth + 1)
         else:

@@ -195,23 +195,23 @@ actions:
       - 'MoveTo(to: above(slot(kit, part), 0.25), straight: true)'
       - 'SetTransSpeed(fraction: 1.0)'
     failures:
-      - failure: The part falls off of the end effector when the robot puts the part in the kit
+      - failure: The part falls off of the end effector when the robot puts the part in the kit  # soap.owl failure_mode_1
         occurrence: 60%
         causes:
           - Due to end effector hardware issues
         effects:
           - {effect: Downtime in the workstation, severity: 9}
-          - {effect: Part that fell off the end effector is damaged, severity: 6}
-        detected by: [not part-location-robot, not robot-holds-part]
+          - {effect: Part that fell off the end effector is damaged, severity: 6}  # soap.owl says 6; the paper's Table 2 says 5: soap.owl wins
+        detected by: [not part-location-robot, not robot-holds-part]  # soap.owl hasFailureMode_Predicate part-location-robot, robot-holds-part: the literals that stop holding before the release when the part falls off
         contingency: replan
-      - failure: The part stays in the end effector when the robot opens the end effector
+      - failure: The part stays in the end effector when the robot opens the end effector  # soap.owl failure_mode_2 (its description is stored as hasFailureEffect_Description)
         occurrence: 10%
         causes:
           - Due to end effector hardware issues
           - Wrong or non inexistant canonical command passed to the robot
         effects:
           - {effect: Downtime in the workstation, severity: 9}
-        detected by: [not robot-empty, part-location-robot, robot-holds-part]
+        detected by: [not robot-empty, part-location-robot, robot-holds-part]  # soap.owl hasFailureMode_Predicate robot-empty and negative assertions on part-location-robot, robot-holds-part: the expected effects that do not hold when the part stays
         contingency: replan
 
   attach-endeffector:

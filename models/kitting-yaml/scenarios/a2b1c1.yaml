@@ -321,7 +321,7 @@ scenarios:
                   ZAxis: {class: Vector, name: part_a_2_z_axis, I: 0, J: 0, K: 1}
                 SkuName: stock_keeping_unit_part_a
                 SerialNumber: "a2"
-              - class: Part
+              - class: Part  # kdsl: not in NIST's kittingInstancesInit1.xml (the PDDL problem has 4 parts per tray); pose is kdsl's
                 name: part_a_3
                 PrimaryLocation:
                   class: PoseLocationIn
@@ -332,7 +332,7 @@ scenarios:
                   ZAxis: {class: Vector, name: part_a_3_z_axis, I: 0, J: 0, K: 1}
                 SkuName: stock_keeping_unit_part_a
                 SerialNumber: "a3"
-              - class: Part
+              - class: Part  # kdsl: not in NIST's kittingInstancesInit1.xml (the PDDL problem has 4 parts per tray); pose is kdsl's
                 name: part_a_4
                 PrimaryLocation:
                   class: PoseLocationIn
@@ -376,7 +376,7 @@ scenarios:
                   ZAxis: {class: Vector, name: part_b_1_z_axis, I: 0, J: 0, K: 1}
                 SkuName: stock_keeping_unit_part_b
                 SerialNumber: "b1"
-              - class: Part
+              - class: Part  # kdsl: not in NIST's kittingInstancesInit1.xml (the PDDL problem has 4 parts per tray); pose is kdsl's
                 name: part_b_2
                 PrimaryLocation:
                   class: PoseLocationIn
@@ -387,7 +387,7 @@ scenarios:
                   ZAxis: {class: Vector, name: part_b_2_z_axis, I: 0, J: 0, K: 1}
                 SkuName: stock_keeping_unit_part_b
                 SerialNumber: "b2"
-              - class: Part
+              - class: Part  # kdsl: not in NIST's kittingInstancesInit1.xml (the PDDL problem has 4 parts per tray); pose is kdsl's
                 name: part_b_3
                 PrimaryLocation:
                   class: PoseLocationIn
@@ -398,7 +398,7 @@ scenarios:
                   ZAxis: {class: Vector, name: part_b_3_z_axis, I: 0, J: 0, K: 1}
                 SkuName: stock_keeping_unit_part_b
                 SerialNumber: "b3"
-              - class: Part
+              - class: Part  # kdsl: not in NIST's kittingInstancesInit1.xml (the PDDL problem has 4 parts per tray); pose is kdsl's
                 name: part_b_4
                 PrimaryLocation:
                   class: PoseLocationIn
@@ -442,7 +442,7 @@ scenarios:
                   ZAxis: {class: Vector, name: part_c_1_z_axis, I: 0, J: 0, K: 1}
                 SkuName: stock_keeping_unit_part_c
                 SerialNumber: "c1"
-              - class: Part
+              - class: Part  # kdsl: not in NIST's kittingInstancesInit1.xml (the PDDL problem has 4 parts per tray); pose is kdsl's
                 name: part_c_2
                 PrimaryLocation:
                   class: PoseLocationIn
@@ -453,7 +453,7 @@ scenarios:
                   ZAxis: {class: Vector, name: part_c_2_z_axis, I: 0, J: 0, K: 1}
                 SkuName: stock_keeping_unit_part_c
                 SerialNumber: "c2"
-              - class: Part
+              - class: Part  # kdsl: not in NIST's kittingInstancesInit1.xml (the PDDL problem has 4 parts per tray); pose is kdsl's
                 name: part_c_3
                 PrimaryLocation:
                   class: PoseLocationIn
@@ -464,7 +464,7 @@ scenarios:
                   ZAxis: {class: Vector, name: part_c_3_z_axis, I: 0, J: 0, K: 1}
                 SkuName: stock_keeping_unit_part_c
                 SerialNumber: "c3"
-              - class: Part
+              - class: Part  # kdsl: not in NIST's kittingInstancesInit1.xml (the PDDL problem has 4 parts per tray); pose is kdsl's
                 name: part_c_4
                 PrimaryLocation:
                   class: PoseLocationIn

@@ -339,7 +339,7 @@ scenarios:
                   ZAxis: {class: Vector, name: part_b_1_z_axis, I: 0, J: 0, K: 1}
                 SkuName: stock_keeping_unit_part_b
                 SerialNumber: "b1"
-              - class: Part
+              - class: Part  # kdsl's pose (not in NIST's kittingInstancesInit1.xml)
                 name: part_b_2
                 PrimaryLocation:
                   class: PoseLocationIn

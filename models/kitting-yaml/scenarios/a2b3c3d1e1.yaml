@@ -317,7 +317,7 @@ scenarios:
               SerialNumber: "5"
             KitDesignName: kit_design_a2b3c3d1e1_ir
             Capacity: 12
-          - class: PartsTrayWithParts
+          - class: PartsTrayWithParts  # kdsl's poses
             name: part_a_supply_ir
             PrimaryLocation:
               class: PoseOnlyLocation
@@ -361,7 +361,7 @@ scenarios:
                   ZAxis: {class: Vector, name: part_a_2_z_axis_ir, I: 0, J: 0, K: 1}
                 SkuName: stock_keeping_unit_part_a_ir
                 SerialNumber: "a2_ir"
-          - class: PartsTrayWithParts
+          - class: PartsTrayWithParts  # kdsl's poses
             name: part_b_supply_ir
             PrimaryLocation:
               class: PoseOnlyLocation
@@ -416,7 +416,7 @@ scenarios:
                   ZAxis: {class: Vector, name: part_b_3_z_axis_ir, I: 0, J: 0, K: 1}
                 SkuName: stock_keeping_unit_part_b_ir
                 SerialNumber: "b3_ir"
-          - class: PartsTrayWithParts
+          - class: PartsTrayWithParts  # kdsl's poses
             name: part_c_supply_ir
             PrimaryLocation:
               class: PoseOnlyLocation
@@ -471,7 +471,7 @@ scenarios:
                   ZAxis: {class: Vector, name: part_c_3_z_axis_ir, I: 0, J: 0, K: 1}
                 SkuName: stock_keeping_unit_part_c_ir
                 SerialNumber: "c3_ir"
-          - class: PartsTrayWithParts
+          - class: PartsTrayWithParts  # kdsl's poses
             name: part_d_supply_ir
             PrimaryLocation:
               class: PoseOnlyLocation
@@ -504,7 +504,7 @@ scenarios:
                 ZAxis: {class: Vector, name: part_d_1_z_axis_ir, I: 0, J: 0, K: 1}
               SkuName: stock_keeping_unit_part_d_ir
               SerialNumber: "d1_ir"
-          - class: PartsTrayWithParts
+          - class: PartsTrayWithParts  # kdsl's poses
             name: part_e_supply_ir
             PrimaryLocation:
               class: PoseOnlyLocation
@@ -571,7 +571,7 @@ scenarios:
             name: box_volume_1
             MaximumPoint: {class: Point, name: point_max, X: 1, Y: 1, Z: 2}
             MinimumPoint: {class: Point, name: point_min, X: -1, Y: -1, Z: 0}
-        Sku:
+        Sku:  # kdsl's shapes for the _ir SKUs (NIST's are USARSim models); names, descriptions and weights are NIST's (PDDLplans/kittingInstances.owl)
           - class: StockKeepingUnit
             name: stock_keeping_unit_part_a_ir
             Description: "SKU for Part A_ir"
@@ -637,7 +637,7 @@ scenarios:
               HasTop: true
             Weight: 0.18
             EndEffectorName: [part_gripper]
-          - class: StockKeepingUnit
+          - class: StockKeepingUnit  # kdsl's shape (NIST's is the USARSim model KitTray5)
             name: stock_keeping_unit_kit_tray_5_ir
             Description: "SKU for KitTray 5"
             Shape:

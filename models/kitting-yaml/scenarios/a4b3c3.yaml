@@ -307,7 +307,7 @@ scenarios:
               SerialNumber: "5"
             KitDesignName: kit_design_a4b3c3_ir
             Capacity: 12
-          - class: PartsTrayWithParts
+          - class: PartsTrayWithParts  # kdsl's poses
             name: part_a_supply_ir
             PrimaryLocation:
               class: PoseOnlyLocation
@@ -373,7 +373,7 @@ scenarios:
                   ZAxis: {class: Vector, name: part_a_4_z_axis_ir, I: 0, J: 0, K: 1}
                 SkuName: stock_keeping_unit_part_a_ir
                 SerialNumber: "a4_ir"
-          - class: PartsTrayWithParts
+          - class: PartsTrayWithParts  # kdsl's poses
             name: part_b_supply_ir
             PrimaryLocation:
               class: PoseOnlyLocation
@@ -428,7 +428,7 @@ scenarios:
                   ZAxis: {class: Vector, name: part_b_3_z_axis_ir, I: 0, J: 0, K: 1}
                 SkuName: stock_keeping_unit_part_b_ir
                 SerialNumber: "b3_ir"
-          - class: PartsTrayWithParts
+          - class: PartsTrayWithParts  # kdsl's poses
             name: part_c_supply_ir
             PrimaryLocation:
               class: PoseOnlyLocation
@@ -517,7 +517,7 @@ scenarios:
             name: box_volume_1
             MaximumPoint: {class: Point, name: point_max, X: 1, Y: 1, Z: 2}
             MinimumPoint: {class: Point, name: point_min, X: -1, Y: -1, Z: 0}
-        Sku:
+        Sku:  # kdsl's shapes for the _ir SKUs (NIST's are USARSim models); names, descriptions and weights are NIST's (PDDLplans/kittingInstances.owl)
           - class: StockKeepingUnit
             name: stock_keeping_unit_part_a_ir
             Description: "SKU for Part A_ir"
@@ -557,7 +557,7 @@ scenarios:
               HasTop: true
             Weight: 0.18
             EndEffectorName: [part_gripper]
-          - class: StockKeepingUnit
+          - class: StockKeepingUnit  # kdsl's shape (NIST's is the USARSim model KitTray1)
             name: stock_keeping_unit_kit_tray_1_ir
             Description: "SKU for KitTray 1"
             Shape:

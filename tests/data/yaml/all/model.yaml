@@ -173,12 +173,9 @@ scenarios:
         Label: "main"
       shelf_1:
         class: Shelf
-        slots:
-          - Item: a
-          - Item: b
-          - Note: "scattered"
-          - Box: {class: Box, name: b1, Size: 1}
-          - Note: "again"
+        Item: [a, b]
+        Note: ["scattered", "again"]
+        Box: {class: Box, name: b1, Size: 1}
   empty:
     doc: A scenario with nothing in it.
 

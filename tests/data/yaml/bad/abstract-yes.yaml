@@ -1,0 +1,4 @@
+# expect: KD012 4:15
+classes:
+  Robot:
+    abstract: yes

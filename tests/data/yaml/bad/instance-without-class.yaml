@@ -1,0 +1,6 @@
+# expect: KD012 5:7
+scenarios:
+  s1:
+    world:
+      robot_1:
+        Weight: 1

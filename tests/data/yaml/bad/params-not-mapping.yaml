@@ -1,0 +1,4 @@
+# expect: KD012 4:13
+predicates:
+  holding:
+    params: Robot

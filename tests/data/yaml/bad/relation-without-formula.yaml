@@ -1,0 +1,4 @@
+# expect: KD012 3:3
+relations:
+  Touching:
+    params: [a, b]

@@ -1,0 +1,5 @@
+# expect: KD012 4:1
+classes:
+  Robot: {}
+classes:
+  Part: {}

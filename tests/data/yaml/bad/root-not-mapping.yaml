@@ -1,0 +1,3 @@
+# expect: KD012 2:1
+- classes
+- actions

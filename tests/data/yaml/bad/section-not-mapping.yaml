@@ -1,0 +1,2 @@
+# expect: KD012 2:10
+classes: [Robot, Part]

@@ -1,0 +1,3 @@
+# expect: KD012 3:9
+settings:
+  speed:

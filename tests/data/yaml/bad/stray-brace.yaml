@@ -1,0 +1,2 @@
+# expect: KD011 2:17
+settings: {a: 1}}

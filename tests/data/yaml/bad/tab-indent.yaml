@@ -1,0 +1,3 @@
+# expect: KD011 3:1
+classes:
+	Robot: {}

@@ -1,0 +1,4 @@
+# expect: KD011 3:1
+classes: {}
+---
+classes: {}

@@ -1,0 +1,3 @@
+# expect: KD011 3:21
+enums:
+  Unit: [meter, inch

@@ -1,0 +1,5 @@
+# expect: KD011 5:39
+actions:
+  move:
+    robot commands:
+      - MoveTo(to: pose(kit), straight: true)
