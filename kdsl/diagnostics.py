@@ -188,6 +188,8 @@ class SourceCache:
             except (OSError, ValueError):
                 return None
             self._texts[name] = text
+        if "\x00" in text:  # a binary file: no line of it is worth showing
+            text = ""
         lines = self._lines[name] = text.splitlines()
         return lines
 
@@ -217,6 +219,7 @@ def render(d: Diagnostic, sources: SourceCache | None = None) -> str:
                 col = s.column - start
             else:
                 shown, col = src, s.column
+            shown = "".join(c if c.isprintable() else "\ufffd" for c in shown)  # no control codes to the terminal
             width = 1
             if s.end_line == s.line and s.end_column and s.end_column > s.column:
                 width = s.end_column - s.column

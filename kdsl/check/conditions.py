@@ -27,7 +27,7 @@ def check_literal(ctx: Context, lit: ir.Literal, env: Env, unknown_arg: UnknownA
     if pred is None:
         return
     if check_arity(ctx, "predicate", pred.name, pred.params, lit.args, lit.span, arg_spans):
-        _check_arg_types(ctx, pred.name, pred.params, lit.args, arg_spans, env)
+        _check_arg_types(ctx, "predicate", pred.name, pred.params, lit.args, arg_spans, env)
 
 
 def resolve_predicate(ctx: Context, name: str, span: ir.Span | None) -> ir.Predicate | None:
@@ -80,7 +80,7 @@ def check_fterm(ctx: Context, term: ir.FTerm, env: Env, unknown_arg: UnknownArg)
         return
     fn = sym.functions[term.function]
     if check_arity(ctx, "function", fn.name, fn.params, term.args, term.span, arg_spans):
-        _check_arg_types(ctx, fn.name, fn.params, term.args, arg_spans, env)
+        _check_arg_types(ctx, "function", fn.name, fn.params, term.args, arg_spans, env)
 
 
 def fterms(expr: ir.Expr) -> list[ir.FTerm]:
@@ -116,7 +116,7 @@ def _check_args_known(args: tuple[str, ...], spans: list, env: Env, unknown_arg:
             unknown_arg(arg, span)
 
 
-def _check_arg_types(ctx: Context, name: str, params: tuple[ir.Param, ...], args: tuple[str, ...],
+def _check_arg_types(ctx: Context, kind: str, name: str, params: tuple[ir.Param, ...], args: tuple[str, ...],
                      spans: list, env: Env) -> None:
     sym = ctx.sym
     for i, (param, arg, span) in enumerate(zip(params, args, spans), start=1):
@@ -128,5 +128,5 @@ def _check_arg_types(ctx: Context, name: str, params: tuple[ir.Param, ...], args
                 "KD105",
                 f"'{arg}' is a {have}, but argument {i} of '{name}' must be a {param.type}",
                 span,
-                hint=f"{name}({signature_text(params)})",
+                hint=f"{kind} {name}({signature_text(params)})",
             )

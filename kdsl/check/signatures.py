@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from kdsl import ir
 from kdsl.check.context import Context, plural
+from kdsl.diagnostics import did_you_mean
 from kdsl.prelude import BUILTIN_RELATION_ARITY, BUILTIN_RELATIONS
 
 Env = dict[str, "str | None"]  # parameter or object name → its class (None: unknown or not a class)
@@ -41,7 +42,7 @@ def check_object_type(ctx: Context, type_name: str, span: ir.Span | None, what: 
             "KD121",
             f"the type of a {what} must be a class; '{type_name}' is a {'built-in' if kind == 'builtin' else kind} type",
             span,
-            hint=f"a {what} stands for an object; use a class such as the one whose attribute has this type",
+            hint=f"a {what} stands for an object, so its type is a class; numbers and strings are attributes of classes",
         )
     return None
 
@@ -140,7 +141,7 @@ def _check_atom(ctx: Context, atom: ir.Atom, env: Env, owner: str, typed: bool) 
                     "KD105",
                     f"'{shown}' is a {have[1]}, but argument {i} of '{atom.name}' must be a {want}",
                     path.span,
-                    hint=f"{atom.name}({signature_text(params)})",
+                    hint=f"predicate {atom.name}({signature_text(params)})",
                 )
 
 
@@ -155,7 +156,7 @@ def check_arity(ctx: Context, kind: str, name: str, params: tuple, args: tuple, 
         "KD104",
         f"{kind} '{name}' takes {plural(len(params), 'argument')}{sig}, but is given {len(args)}",
         where,
-        hint=f"write {name}({signature_text(params)})" if params and not isinstance(params[0], str) else None,
+        hint=f"{kind} {name}({signature_text(params)})" if params and not isinstance(params[0], str) else None,
     )
     return False
 
@@ -188,8 +189,9 @@ def _path_type(ctx: Context, path: ir.Path, env: Env, owner: str, typed: bool) -
             return None
         attr = ctx.sym.attribute(current[1], step)
         if attr is None:
-            ctx.unknown(f"attribute of {current[1]}", step, span, ctx.sym.attributes(current[1]), code="KD113",
-                        hint=f"{current[1]} has the attributes: {', '.join(ctx.sym.attributes(current[1])) or 'none'}")
+            attrs = ctx.sym.attributes(current[1])
+            ctx.error("KD113", f"class '{current[1]}' has no attribute '{step}'", span,
+                      hint=did_you_mean(step, attrs) or f"the attributes of {current[1]} are: {', '.join(attrs) or 'none'}")
             return None
         kind = ctx.sym.type_kind(attr.type)
         if kind is None:

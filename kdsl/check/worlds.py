@@ -157,12 +157,22 @@ class _World:
             for slot in slots:
                 if isinstance(slot.value, ir.ListValue):
                     if not attr.many:
-                        ctx.error(
-                            "KD114",
-                            f"'{name}' has one value, but is given a list",
-                            slot.value.span or slot.span,
-                            hint=f"{name} is [{attr.min}..{attr.max}]; give a single value",
-                        )
+                        items = slot.value.items
+                        if len(items) > 1 and items[0].span is not None and items[0].span == slot.value.span:
+                            # repeated lines, merged into one list by the loader
+                            ctx.error(
+                                "KD102",
+                                f"'{inst.name}' gives '{name}' {len(items)} times, but it has one value",
+                                items[1].span,
+                                hint=f"the first is{where(items[0].span)}",
+                            )
+                        else:
+                            ctx.error(
+                                "KD114",
+                                f"'{name}' has one value, but is given a list",
+                                slot.value.span or slot.span,
+                                hint=f"{name} is [{attr.min}..{attr.max}]; give a single value",
+                            )
                         continue
                     values.extend(slot.value.items)
                 else:
@@ -325,9 +335,10 @@ def _is_datetime(text: str) -> bool:
     return "T" in text  # xs:dateTime has a date and a time
 
 
-def _fitting(sym, cls: str) -> str:
+def _fitting(sym, cls: str) -> str | None:
+    """'a PhysicalLocation is one of: PoseLocationIn, ...' — the concrete classes that fit."""
     fits = [c for c in sym.classes if sym.conforms(c, cls) and not sym.classes[c].abstract]
-    if not fits:
-        return f"it takes a {cls}"
+    if fits == [cls] or not fits:
+        return None
     shown = ", ".join(fits[:6]) + (", ..." if len(fits) > 6 else "")
     return f"a {cls} is one of: {shown}"

@@ -37,7 +37,7 @@ _WORDS = {
     "$END": "the end of the file",
 }
 _LAYOUT = ("_NL", "_INDENT", "_DEDENT", "$END")
-MAX_WORDS = 8
+MAX_WORDS = 6  # beyond this many, 'one of a, b, ...'
 
 
 def expected_words(parser: Lark, names: set[str]) -> str:
@@ -56,8 +56,8 @@ def expected_words(parser: Lark, names: set[str]) -> str:
         else:
             named.append(n.lower())
     words = sorted(set(named)) + sorted(set(keywords)) + sorted(set(layout))
-    if len(words) > MAX_WORDS:
-        words = words[:MAX_WORDS] + ["..."]
+    if len(words) > MAX_WORDS:  # a long list: the words that start something, not the layout
+        return "one of " + ", ".join(w for w in words if w not in layout)
     if len(words) <= 1:
         return "".join(words) or "something else"
     return ", ".join(words[:-1]) + " or " + words[-1]
@@ -95,7 +95,7 @@ MISTAKES: list[tuple[Mistake, list[str]]] = [
         ],
     ),
     (
-        Mistake("missing ',' between the arguments", "separate arguments with ',': p(a, b)"),
+        Mistake("missing ',' between two items of a list", "separate arguments and values with ',': p(a, b)"),
         [
             "action a(x: A)\n    requires\n        p(x y)\n",
             "action a(x: A)\n    effects\n        p(x y)\n",
@@ -123,7 +123,7 @@ MISTAKES: list[tuple[Mistake, list[str]]] = [
     ),
     (
         Mistake("an enumeration lists its values in braces", "write 'enum Unit { meter, inch }'"),
-        ["enum E a, b\n", "enum E { a b }\n", "enum E = { a, b }\n"],
+        ["enum E a, b\n", "enum E = { a, b }\n"],
     ),
     (
         Mistake("an import names a file in double quotes", "write 'import \"objects.kdsl\"'"),
@@ -163,20 +163,59 @@ MISTAKES: list[tuple[Mistake, list[str]]] = [
 ]
 
 
+def accepted(e: UnexpectedToken) -> set[str]:
+    """The terminals the parser accepts where it failed (from its LALR table).
+
+    ``e.expected`` is less precise when the contextual lexer fails: it then names what that
+    lexer state can match, which always includes the end of the line.
+    """
+    state = getattr(e, "state", None)
+    try:
+        actions = state.parse_conf.parse_table.states[state.position]
+    except (AttributeError, KeyError, TypeError):
+        return set(e.expected)
+    return {name for name in actions if name.upper() == name}
+
+
+Key = tuple[int, "str | None", bool]  # LALR state, token type (None: any), inside brackets
+
+
 @lru_cache(maxsize=1)
-def _example_parser() -> Lark:
+def _mistake_table() -> dict[Key, Mistake]:
+    """(parser state, token type, inside brackets) → mistake, from the catalogue's snippets.
+
+    States are compared by their LALR state number, not by the depth of the stack (as
+    lark's ``match_examples`` does), so one snippet covers the first and the tenth
+    definition of a file alike; whether the error is inside brackets tells apart the
+    merged states of a name list (``p(x y)`` is not ``objects: x y``).
+    """
     from kdsl.syntax.parser import _parser
 
-    return _parser()
+    parser = _parser()
+    table: dict[Key, Mistake] = {}
+    for mistake, snippets in MISTAKES:
+        for snippet in snippets:
+            try:
+                parser.parse(snippet)
+            except UnexpectedToken as ut:
+                if ut.state is None:
+                    continue
+                inside = bool(getattr(parser.options.postlex, "open_parens", ()))
+                table.setdefault((ut.state.position, ut.token.type, inside), mistake)
+                table.setdefault((ut.state.position, None, inside), mistake)
+            except Exception:  # a snippet failing otherwise teaches nothing
+                continue
+    return table
 
 
-def match_mistake(e: UnexpectedInput, parser: Lark) -> Mistake | None:
-    if not isinstance(e, UnexpectedToken) or getattr(e, "state", None) is None:
+def match_mistake(e: UnexpectedInput, inside_brackets: bool) -> Mistake | None:
+    state = getattr(e, "state", None)
+    if not isinstance(e, UnexpectedToken) or state is None:
         return None
-    try:
-        return e.match_examples(parser.parse, MISTAKES, use_accepts=True)
-    except Exception:  # a catalogue snippet that parses, or any lark hiccup: no special message
-        return None
+    table = _mistake_table()
+    return table.get((state.position, e.token.type, inside_brackets)) or table.get(
+        (state.position, None, inside_brackets)
+    )
 
 
 # ------------------------------------------------------------------ positions
@@ -328,7 +367,7 @@ def _header_span(lines: list[str], before: int, file: str) -> tuple[Span, str]:
 
 def _bad_token(e: UnexpectedToken, text: str, lines: list[str], file: str, parser: Lark, open_parens: list[Token]) -> Diagnostic:
     tok = e.token
-    expected = set(e.expected)
+    expected = accepted(e)
     words = expected_words(parser, expected)
     at_eof = tok.type == "$END" or tok.line is None or (
         tok.type == "_DEDENT" and _next_code_line(lines, tok.line) is None
@@ -364,7 +403,7 @@ def _bad_token(e: UnexpectedToken, text: str, lines: list[str], file: str, parse
     if tok.type == "$END" or (at_eof and tok.type == "_DEDENT"):
         return Diagnostic(code_eof, f"the file ends too early; expected {words}", eof_span(text, file))
 
-    mistake = match_mistake(e, parser)
+    mistake = match_mistake(e, bool(open_parens))
 
     if tok.type == "_INDENT":
         line = _next_code_line(lines, tok.line or 1) or (tok.line or 1)
