@@ -196,7 +196,7 @@ def test_every_span_of_the_kitting_twin_points_at_its_own_text() -> None:
         if expected is None:
             continue
         s = n.span
-        assert s is not None and s.file.startswith("models/kitting-yaml/") or s.file.endswith(".yaml"), n
+        assert s is not None and s.file.endswith(".yaml"), n
         line = loaded.sources.line(s.file, s.line)
         word = getattr(n, expected)
         shown = line[s.column - 1 :]
@@ -405,3 +405,15 @@ def test_export_refuses_a_folder_that_is_not_a_model(tmp_path: Path) -> None:
     )
     assert run.returncode == 2 and "refusing" in run.stderr
     assert (tmp_path / "notes.txt").read_text(encoding="utf-8") == "keep me\n"
+
+
+def test_the_example_of_docs_yaml_md_is_one_model_in_both_spellings(tmp_path: Path) -> None:
+    text = (ROOT / "docs" / "yaml.md").read_text(encoding="utf-8")
+    blocks = text.split("```")
+    dsl = next(b for b in blocks if b.startswith("\n# DSL: cell.kdsl"))
+    yml = next(b for b in blocks if b.startswith("yaml\n# YAML: cell.yaml"))
+    (tmp_path / "cell.kdsl").write_text(dsl.lstrip("\n"), encoding="utf-8")
+    (tmp_path / "cell.yaml").write_text(yml[len("yaml\n") :], encoding="utf-8")
+    (tmp_path / "objects.kdsl").write_text("class Kit\n", encoding="utf-8")
+    (tmp_path / "objects.yaml").write_text("classes:\n  Kit: {}\n", encoding="utf-8")
+    assert_same_ir(load_ok(tmp_path / "cell.kdsl"), load_ok(tmp_path / "cell.yaml"))

@@ -9,6 +9,7 @@ kdsl.frontend.yaml_layout.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Iterable
 
 from kdsl import ir
@@ -252,7 +253,7 @@ def sections(items: Iterable, imports: Iterable[tuple[str, ir.Span | None]] = ()
     for i, item in enumerate(items):
         placed.append((_position(item, i), _SECTION_OF[type(item)], item))
     for j, (path, span) in enumerate(imports):
-        placed.append(((span.line if span else 0, -1000 + j), "imports", path))
+        placed.append(((span.line if span else 0, -1000 + j), "imports", (path, _At(span))))
     placed.sort(key=lambda x: x[0])
     types = [it for _, sec, it in placed if sec == "types"]
     split_enums = _kinds_switch(types) <= 1 and any(t.is_enum for t in types) and not all(t.is_enum for t in types)
@@ -263,11 +264,12 @@ def sections(items: Iterable, imports: Iterable[tuple[str, ir.Span | None]] = ()
             sec = "enums"
         entry = by_name.get(sec)
         if entry is None:
-            body: YNode = Seq([], flow=False) if sec == "imports" else Mapping(flow=False, spaced=True)
+            body: YNode = Seq([], flow=False, nodes=[]) if sec == "imports" else Mapping(flow=False, spaced=True)
             entry = by_name[sec] = Entry(sec, body)
             top.entries.append(entry)
         if sec == "imports":
-            entry.value.items.append(text(item))
+            entry.value.items.append(text(item[0]))
+            entry.value.nodes.append(item[1])
         elif sec == "ontology":
             entry.value = ontology(item)
             entry.node = item
@@ -278,6 +280,13 @@ def sections(items: Iterable, imports: Iterable[tuple[str, ir.Span | None]] = ()
         else:
             entry.value.add(item.name, _DEFINITION[sec](item), item)
     return top
+
+
+@dataclass(frozen=True)
+class _At:
+    """Where an import was written (imports are not IR nodes), for its comments."""
+
+    span: ir.Span | None
 
 
 def _position(item, index: int) -> tuple[int, int]:

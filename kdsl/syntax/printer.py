@@ -168,6 +168,13 @@ def _doc(doc: str | None) -> str:
     return f" {string(doc)}" if doc is not None else ""
 
 
+class _At:
+    """Where an import was written (imports are not IR nodes), for its comments."""
+
+    def __init__(self, span: ir.Span | None) -> None:
+        self.span = span
+
+
 class _Lines:
     def __init__(self, comments=None) -> None:
         self.lines: list[str] = []
@@ -198,14 +205,14 @@ def write_dsl(items: Iterable, imports: Iterable[tuple[str, ir.Span | None]] = (
     entries.sort(key=lambda e: (e[0].line if e[0] else 0, e[1]))
     previous = None
     settings_open = False
-    for _, _, item in entries:
+    for span, _, item in entries:
         kind = "import" if isinstance(item, tuple) else type(item).__name__
         if kind != previous or kind not in ("import", "Setting", "SimpleType"):
             out.blank()
         if kind != "Setting":
             settings_open = False
         if isinstance(item, tuple):
-            out.add(0, f"import {string(item[1])}")
+            out.add(0, f"import {string(item[1])}", _At(span))
         elif isinstance(item, ir.Setting):
             if not settings_open:
                 out.add(0, "settings")
