@@ -150,7 +150,7 @@ def test_dangling_reference_refused(target: Target, cell):
     _load(t, cell, "chain")
     q = t.q
     t.refuses(f"UPDATE {q('Gripper')} SET {q('hasGripper_HeldObject')} = 'nobody'", "fk")
-    t.refuses(f"UPDATE {q('PhysicalLocation')} SET {q('hasPhysicalLocation_RefObjectName')} = 'nowhere'", "fk")
+    t.refuses(f"UPDATE {q('PhysicalLocation')} SET {q('hasPhysicalLocation_RefObject')} = 'nowhere'", "fk")
     t.refuses(f"INSERT INTO {q('hasWorkstation_Sku')} VALUES ('station', 3, 'no_such_sku')", "fk")
     t.refuses(f"INSERT INTO {q('hasWorkstation_Sku')} VALUES ('nobody', 3, 'sku_a')", "fk")
     # class-table inheritance: a subclass row needs its parent's row
@@ -245,7 +245,8 @@ def test_sqlite_reads_back_the_relational_scheme(sqlite_target: Target, kitting)
         else:
             assert "_CLASS" in info
         for a in c.attributes:
-            col = f"has{c.name}_{a.name}"
+            stem = a.name[:-4] if a.ref and a.name.endswith("Name") else a.name  # OWL property names
+            col = f"has{c.name}_{stem}"
             if a.max is None or a.max > 1:
                 assert col in tables and col not in info
                 link = {r[3]: r[2] for r in t.execute(f"PRAGMA foreign_key_list(\"{col}\")")}

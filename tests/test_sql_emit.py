@@ -96,10 +96,13 @@ def test_columns_differing_only_in_case(tmp_path):
         class Thing
             size: decimal
             Size: decimal
+            Other: ref Thing ?
+            OtherName: ref Thing ?
         """,
     )
     found = _diagnostics(model)
     assert ("KD304", 4, 5, "the SQL columns 'hasThing_size' and 'hasThing_Size' of table 'Thing' differ only in case") in found
+    assert ("KD304", 6, 5, "two attributes of Thing both become the SQL column 'hasThing_Other'") in found
 
 
 def test_tables_differing_only_in_case_and_reserved_names(tmp_path):

@@ -32,6 +32,7 @@ from functools import cached_property
 from typing import Callable, Literal, Sequence
 
 from kdsl import ir
+from kdsl.lower.owl_names import property_name
 
 KEY = "_NAME"
 CLASS_COLUMN = "_CLASS"
@@ -152,9 +153,11 @@ class Slot:
 # ------------------------------------------------------------------ names
 
 
-def column_name(cls: str, attribute: str) -> str:
-    """NIST's OWL property name ``has<Class>_<Attribute>``: the column, or the link table."""
-    return f"has{cls}_{attribute}"
+def column_name(cls: str, attribute: ir.Attribute) -> str:
+    """The OWL property name (``has<Class>_<Attribute>``, a ``ref`` without its ``Name``
+    suffix): the column, or the link table. NIST generated its tables from the ontology, so
+    its columns are the property names too (``hasPhysicalLocation_RefObject``)."""
+    return property_name(cls, attribute)
 
 
 def constraint_name(kind: str, table: str, column: str) -> str:
@@ -259,7 +262,7 @@ class Relational:
 
     # ------------------------------------------------------------ where attributes live
     def slot(self, owner: str, attribute: ir.Attribute) -> Slot:
-        name = column_name(owner, attribute.name)
+        name = column_name(owner, attribute)
         target = self.target(attribute)
         if attribute.many:
             return Slot(attribute, owner, name, None, target)
@@ -324,7 +327,7 @@ class Relational:
         for a in c.attributes:
             if a.many:
                 continue
-            col, check = self._value_column(column_name(cls, a.name), a, nullable=not a.required)
+            col, check = self._value_column(column_name(cls, a), a, nullable=not a.required)
             columns.append(col)
             if check is not None:
                 checks.append(check)
@@ -337,7 +340,7 @@ class Relational:
             position_bounds.append(("<=", Decimal(a.max)))
         checks = [Check(POSITION, tuple(position_bounds))] + ([check] if check else [])
         columns = (Column(OWNER, "name", False, references=cls), Column(POSITION, "integer", False), value)
-        return Table(column_name(cls, a.name), "link", columns, (OWNER, POSITION), tuple(checks), a.doc, cls, a.name, a.span)
+        return Table(column_name(cls, a), "link", columns, (OWNER, POSITION), tuple(checks), a.doc, cls, a.name, a.span)
 
     @cached_property
     def foreign_keys(self) -> list[ForeignKey]:
@@ -440,11 +443,17 @@ def check_names(rel: Relational, reserved: Sequence[str] = ()) -> list[NameClash
                     )
                 )
             if c.name.lower() in cols:
+                first = cols[c.name.lower()]
+                what = (
+                    f"two attributes of {t.cls} both become the SQL column '{c.name}'"
+                    if first == c.name
+                    else f"the SQL columns '{first}' and '{c.name}' of table '{t.name}' differ only in case"
+                )
                 found.append(
                     NameClash(
-                        f"the SQL columns '{cols[c.name.lower()]}' and '{c.name}' of table '{t.name}' differ only in case",
-                        _attribute_span(rel, t, c) or t.span,
-                        hint="SQLite and MySQL compare names without case; rename one of the attributes",
+                        what,
+                        _attribute_span(rel, t, c, nth=2 if first == c.name else 1) or t.span,
+                        hint="SQLite and MySQL compare names without case, and a reference drops its 'Name' suffix; rename one of the attributes",
                     )
                 )
             cols.setdefault(c.name.lower(), c.name)
@@ -461,12 +470,16 @@ def _describe(t: Table) -> str:
     return f"the table '{t.name}'"
 
 
-def _attribute_span(rel: Relational, table: Table, column: Column) -> ir.Span | None:
+def _attribute_span(rel: Relational, table: Table, column: Column, nth: int = 1) -> ir.Span | None:
+    """The span of the (``nth``) attribute that makes ``column``."""
     if table.kind != "class" or table.cls is None:
         return None
+    seen = 0
     for a in rel.classes[table.cls].attributes:
-        if column_name(table.cls, a.name) == column.name:
-            return a.span
+        if not a.many and column_name(table.cls, a) == column.name:
+            seen += 1
+            if seen == nth:
+                return a.span
     return None
 
 

@@ -51,7 +51,7 @@ CREATE TABLE `Vector` (
 
 CREATE TABLE `PhysicalLocation` (
     `_NAME` VARCHAR(255) NOT NULL,
-    `hasPhysicalLocation_RefObjectName` VARCHAR(255) NOT NULL,
+    `hasPhysicalLocation_RefObject` VARCHAR(255) NOT NULL,
     PRIMARY KEY (`_NAME`)
 ) ENGINE=InnoDB DEFAULT CHARSET=utf8mb4 COLLATE=utf8mb4_bin;
 
@@ -186,7 +186,7 @@ ALTER TABLE `_kdsl_world` ADD CONSTRAINT `fk__kdsl_world_schema_hash` FOREIGN KE
 ALTER TABLE `Point` ADD CONSTRAINT `fk_Point__NAME` FOREIGN KEY (`_NAME`) REFERENCES `DataThing` (`_NAME`);
 ALTER TABLE `Vector` ADD CONSTRAINT `fk_Vector__NAME` FOREIGN KEY (`_NAME`) REFERENCES `DataThing` (`_NAME`);
 ALTER TABLE `PhysicalLocation` ADD CONSTRAINT `fk_PhysicalLocation__NAME` FOREIGN KEY (`_NAME`) REFERENCES `DataThing` (`_NAME`);
-ALTER TABLE `PhysicalLocation` ADD CONSTRAINT `fk_PhysicalLocation_hasPhysicalLocation_RefObjectName` FOREIGN KEY (`hasPhysicalLocation_RefObjectName`) REFERENCES `SolidObject` (`_NAME`);
+ALTER TABLE `PhysicalLocation` ADD CONSTRAINT `fk_PhysicalLocation_hasPhysicalLocation_RefObject` FOREIGN KEY (`hasPhysicalLocation_RefObject`) REFERENCES `SolidObject` (`_NAME`);
 ALTER TABLE `PoseLocation` ADD CONSTRAINT `fk_PoseLocation__NAME` FOREIGN KEY (`_NAME`) REFERENCES `PhysicalLocation` (`_NAME`);
 ALTER TABLE `PoseLocation` ADD CONSTRAINT `fk_PoseLocation_hasPoseLocation_Point` FOREIGN KEY (`hasPoseLocation_Point`) REFERENCES `Point` (`_NAME`);
 ALTER TABLE `PoseLocation` ADD CONSTRAINT `fk_PoseLocation_hasPoseLocation_XAxis` FOREIGN KEY (`hasPoseLocation_XAxis`) REFERENCES `Vector` (`_NAME`);
@@ -222,7 +222,7 @@ SELECT `name`, `ref`, `x`, `y`, `z`,
     `vzx` * `vxy` - `vzy` * `vxx` AS `vyz`,
     `vzx`, `vzy`, `vzz`
 FROM (
-    SELECT so.`_NAME` AS `name`, loc.`hasPhysicalLocation_RefObjectName` AS `ref`,
+    SELECT so.`_NAME` AS `name`, loc.`hasPhysicalLocation_RefObject` AS `ref`,
         CAST(pt.`hasPoint_X` AS DOUBLE) AS `x`,
         CAST(pt.`hasPoint_Y` AS DOUBLE) AS `y`,
         CAST(pt.`hasPoint_Z` AS DOUBLE) AS `z`,
@@ -252,7 +252,7 @@ WITH RECURSIVE chain (`name`, `root`, `depth`, `x`, `y`, `z`, `vxx`, `vxy`, `vxz
         CAST(0 AS DOUBLE), CAST(0 AS DOUBLE), CAST(1 AS DOUBLE)
     FROM `SolidObject` so
     JOIN `PhysicalLocation` loc ON loc.`_NAME` = so.`hasSolidObject_PrimaryLocation`
-    WHERE loc.`hasPhysicalLocation_RefObjectName` = so.`_NAME`
+    WHERE loc.`hasPhysicalLocation_RefObject` = so.`_NAME`
     UNION ALL
     SELECT d.`name`, r.`root`, r.`depth` + 1,
         r.`x` + r.`vxx` * d.`x` + r.`vyx` * d.`y` + r.`vzx` * d.`z`,
@@ -301,4 +301,4 @@ INSERT INTO `_kdsl_object` (`position`, `name`, `kind`) VALUES (24, 'DirectPose'
 INSERT INTO `_kdsl_object` (`position`, `name`, `kind`) VALUES (25, 'ComposedPose', 'view');
 
 -- The schema version, last: a schema without it was never finished.
-INSERT INTO `_kdsl_schema` (`schema_hash`, `model`) VALUES ('7c18a0a3771d2722052b6322d512979e8081a711d4c172183e7394f977cd7320', 'Cell');
+INSERT INTO `_kdsl_schema` (`schema_hash`, `model`) VALUES ('225fbbd167bf6db490ca1ff2c8a9526c701a7bfe731e7f5be7ac80b063c5c70f', 'Cell');

@@ -52,7 +52,7 @@ CREATE TABLE "Vector" (
 
 CREATE TABLE "PhysicalLocation" (
     "_NAME" VARCHAR(255) NOT NULL,
-    "hasPhysicalLocation_RefObjectName" VARCHAR(255) NOT NULL,
+    "hasPhysicalLocation_RefObject" VARCHAR(255) NOT NULL,
     PRIMARY KEY ("_NAME")
 );
 
@@ -187,7 +187,7 @@ ALTER TABLE "_kdsl_world" ADD CONSTRAINT "fk__kdsl_world_schema_hash" FOREIGN KE
 ALTER TABLE "Point" ADD CONSTRAINT "fk_Point__NAME" FOREIGN KEY ("_NAME") REFERENCES "DataThing" ("_NAME") DEFERRABLE INITIALLY IMMEDIATE;
 ALTER TABLE "Vector" ADD CONSTRAINT "fk_Vector__NAME" FOREIGN KEY ("_NAME") REFERENCES "DataThing" ("_NAME") DEFERRABLE INITIALLY IMMEDIATE;
 ALTER TABLE "PhysicalLocation" ADD CONSTRAINT "fk_PhysicalLocation__NAME" FOREIGN KEY ("_NAME") REFERENCES "DataThing" ("_NAME") DEFERRABLE INITIALLY IMMEDIATE;
-ALTER TABLE "PhysicalLocation" ADD CONSTRAINT "fk_PhysicalLocation_hasPhysicalLocation_RefObjectName" FOREIGN KEY ("hasPhysicalLocation_RefObjectName") REFERENCES "SolidObject" ("_NAME") DEFERRABLE INITIALLY IMMEDIATE;
+ALTER TABLE "PhysicalLocation" ADD CONSTRAINT "fk_PhysicalLocation_hasPhysicalLocation_RefObject" FOREIGN KEY ("hasPhysicalLocation_RefObject") REFERENCES "SolidObject" ("_NAME") DEFERRABLE INITIALLY IMMEDIATE;
 ALTER TABLE "PoseLocation" ADD CONSTRAINT "fk_PoseLocation__NAME" FOREIGN KEY ("_NAME") REFERENCES "PhysicalLocation" ("_NAME") DEFERRABLE INITIALLY IMMEDIATE;
 ALTER TABLE "PoseLocation" ADD CONSTRAINT "fk_PoseLocation_hasPoseLocation_Point" FOREIGN KEY ("hasPoseLocation_Point") REFERENCES "Point" ("_NAME") DEFERRABLE INITIALLY IMMEDIATE;
 ALTER TABLE "PoseLocation" ADD CONSTRAINT "fk_PoseLocation_hasPoseLocation_XAxis" FOREIGN KEY ("hasPoseLocation_XAxis") REFERENCES "Vector" ("_NAME") DEFERRABLE INITIALLY IMMEDIATE;
@@ -223,7 +223,7 @@ SELECT "name", "ref", "x", "y", "z",
     "vzx" * "vxy" - "vzy" * "vxx" AS "vyz",
     "vzx", "vzy", "vzz"
 FROM (
-    SELECT so."_NAME" AS "name", loc."hasPhysicalLocation_RefObjectName" AS "ref",
+    SELECT so."_NAME" AS "name", loc."hasPhysicalLocation_RefObject" AS "ref",
         CAST(pt."hasPoint_X" AS DOUBLE PRECISION) AS "x",
         CAST(pt."hasPoint_Y" AS DOUBLE PRECISION) AS "y",
         CAST(pt."hasPoint_Z" AS DOUBLE PRECISION) AS "z",
@@ -253,7 +253,7 @@ WITH RECURSIVE chain ("name", "root", "depth", "x", "y", "z", "vxx", "vxy", "vxz
         CAST(0 AS DOUBLE PRECISION), CAST(0 AS DOUBLE PRECISION), CAST(1 AS DOUBLE PRECISION)
     FROM "SolidObject" so
     JOIN "PhysicalLocation" loc ON loc."_NAME" = so."hasSolidObject_PrimaryLocation"
-    WHERE loc."hasPhysicalLocation_RefObjectName" = so."_NAME"
+    WHERE loc."hasPhysicalLocation_RefObject" = so."_NAME"
     UNION ALL
     SELECT d."name", r."root", r."depth" + 1,
         r."x" + r."vxx" * d."x" + r."vyx" * d."y" + r."vzx" * d."z",
@@ -302,5 +302,5 @@ INSERT INTO "_kdsl_object" ("position", "name", "kind") VALUES (24, 'DirectPose'
 INSERT INTO "_kdsl_object" ("position", "name", "kind") VALUES (25, 'ComposedPose', 'view');
 
 -- The schema version, last: a schema without it was never finished.
-INSERT INTO "_kdsl_schema" ("schema_hash", "model") VALUES ('1e5728557eef385c82d0ac610add6a8b350d0a7a20cf8b3d61f55dc9caf25474', 'Cell');
+INSERT INTO "_kdsl_schema" ("schema_hash", "model") VALUES ('59ebbb4720de76045da5e29794fd204f82036b419a0c8fd4116172afd38dd35e', 'Cell');
 COMMIT;

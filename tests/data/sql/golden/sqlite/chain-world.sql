@@ -6,7 +6,7 @@ BEGIN;
 
 -- Fails at once on a schema of another model version (a foreign key to _kdsl_schema).
 DELETE FROM "_kdsl_world";
-INSERT INTO "_kdsl_world" ("scenario", "schema_hash") VALUES ('chain', '3dd8d0ba2eb579c73ee304862e820e6c09c82a4fcb9c8a5511e0a72a87b901ea');
+INSERT INTO "_kdsl_world" ("scenario", "schema_hash") VALUES ('chain', '5f40c8eda7a0da9f775601fdb65c994a8877dee567a3b8eb5d8d6491875b473e');
 
 -- The previous world, removed with foreign-key checks deferred (its rows name each other).
 PRAGMA defer_foreign_keys = ON;
@@ -37,7 +37,7 @@ PRAGMA defer_foreign_keys = ON;
 INSERT INTO "SolidObject" ("_NAME", "_CLASS", "hasSolidObject_PrimaryLocation") VALUES ('station', 'Workstation', 'station_loc');
 INSERT INTO "Workstation" ("_NAME") VALUES ('station');
 INSERT INTO "DataThing" ("_NAME", "_CLASS") VALUES ('station_loc', 'RelativeLocationIn');
-INSERT INTO "PhysicalLocation" ("_NAME", "hasPhysicalLocation_RefObjectName") VALUES ('station_loc', 'station');
+INSERT INTO "PhysicalLocation" ("_NAME", "hasPhysicalLocation_RefObject") VALUES ('station_loc', 'station');
 INSERT INTO "RelativeLocationIn" ("_NAME", "hasRelativeLocationIn_Description") VALUES ('station_loc', 'The station is located relative to itself.');
 PRAGMA defer_foreign_keys = OFF;
 
@@ -64,7 +64,7 @@ INSERT INTO "Vector" ("_NAME", "hasVector_I", "hasVector_J", "hasVector_K") VALU
 
 -- table_pose
 INSERT INTO "DataThing" ("_NAME", "_CLASS") VALUES ('table_pose', 'PoseOnlyLocation');
-INSERT INTO "PhysicalLocation" ("_NAME", "hasPhysicalLocation_RefObjectName") VALUES ('table_pose', 'station');
+INSERT INTO "PhysicalLocation" ("_NAME", "hasPhysicalLocation_RefObject") VALUES ('table_pose', 'station');
 INSERT INTO "PoseLocation" ("_NAME", "hasPoseLocation_Point", "hasPoseLocation_XAxis", "hasPoseLocation_ZAxis") VALUES ('table_pose', 'table_pose_Point', 'table_pose_XAxis', 'table_pose_ZAxis');
 INSERT INTO "PoseOnlyLocation" ("_NAME") VALUES ('table_pose');
 
@@ -86,7 +86,7 @@ INSERT INTO "Vector" ("_NAME", "hasVector_I", "hasVector_J", "hasVector_K") VALU
 
 -- order_pose
 INSERT INTO "DataThing" ("_NAME", "_CLASS") VALUES ('order_pose', 'PoseLocationOn');
-INSERT INTO "PhysicalLocation" ("_NAME", "hasPhysicalLocation_RefObjectName") VALUES ('order_pose', 'table_1');
+INSERT INTO "PhysicalLocation" ("_NAME", "hasPhysicalLocation_RefObject") VALUES ('order_pose', 'table_1');
 INSERT INTO "PoseLocation" ("_NAME", "hasPoseLocation_Point", "hasPoseLocation_XAxis", "hasPoseLocation_ZAxis") VALUES ('order_pose', 'order_pose_Point', 'order_pose_XAxis', 'order_pose_ZAxis');
 INSERT INTO "PoseLocationOn" ("_NAME") VALUES ('order_pose');
 
@@ -96,7 +96,7 @@ INSERT INTO "Order" ("_NAME", "hasOrder_group", "hasOrder_select", "hasOrder_Qua
 
 -- order_on_table
 INSERT INTO "DataThing" ("_NAME", "_CLASS") VALUES ('order_on_table', 'RelativeLocationIn');
-INSERT INTO "PhysicalLocation" ("_NAME", "hasPhysicalLocation_RefObjectName") VALUES ('order_on_table', 'table_1');
+INSERT INTO "PhysicalLocation" ("_NAME", "hasPhysicalLocation_RefObject") VALUES ('order_on_table', 'table_1');
 INSERT INTO "RelativeLocationIn" ("_NAME", "hasRelativeLocationIn_Description") VALUES ('order_on_table', 'on the table');
 
 -- gripper_pose_Point
@@ -113,7 +113,7 @@ INSERT INTO "Vector" ("_NAME", "hasVector_I", "hasVector_J", "hasVector_K") VALU
 
 -- gripper_pose
 INSERT INTO "DataThing" ("_NAME", "_CLASS") VALUES ('gripper_pose', 'PoseOnlyLocation');
-INSERT INTO "PhysicalLocation" ("_NAME", "hasPhysicalLocation_RefObjectName") VALUES ('gripper_pose', 'order_1');
+INSERT INTO "PhysicalLocation" ("_NAME", "hasPhysicalLocation_RefObject") VALUES ('gripper_pose', 'order_1');
 INSERT INTO "PoseLocation" ("_NAME", "hasPoseLocation_Point", "hasPoseLocation_XAxis", "hasPoseLocation_ZAxis") VALUES ('gripper_pose', 'gripper_pose_Point', 'gripper_pose_XAxis', 'gripper_pose_ZAxis');
 INSERT INTO "PoseOnlyLocation" ("_NAME") VALUES ('gripper_pose');
 
@@ -136,7 +136,7 @@ INSERT INTO "Gripper" ("_NAME", "hasGripper_HeldObject") VALUES ('gripper_1', 't
 INSERT INTO "SolidObject" ("_NAME", "_CLASS", "hasSolidObject_PrimaryLocation") VALUES ('thing_1', 'MixedCaseThing', 'thing_pose');
 INSERT INTO "MixedCaseThing" ("_NAME", "hasMixedCaseThing_camelCase") VALUES ('thing_1', -7);
 INSERT INTO "DataThing" ("_NAME", "_CLASS") VALUES ('thing_pose', 'PoseOnlyLocation');
-INSERT INTO "PhysicalLocation" ("_NAME", "hasPhysicalLocation_RefObjectName") VALUES ('thing_pose', 'gripper_1');
+INSERT INTO "PhysicalLocation" ("_NAME", "hasPhysicalLocation_RefObject") VALUES ('thing_pose', 'gripper_1');
 INSERT INTO "PoseLocation" ("_NAME", "hasPoseLocation_Point", "hasPoseLocation_XAxis", "hasPoseLocation_ZAxis") VALUES ('thing_pose', 'thing_pose_Point', 'thing_pose_XAxis', 'thing_pose_ZAxis');
 INSERT INTO "PoseOnlyLocation" ("_NAME") VALUES ('thing_pose');
 PRAGMA defer_foreign_keys = OFF;
@@ -155,7 +155,7 @@ INSERT INTO "Vector" ("_NAME", "hasVector_I", "hasVector_J", "hasVector_K") VALU
 
 -- lost_pose
 INSERT INTO "DataThing" ("_NAME", "_CLASS") VALUES ('lost_pose', 'PoseOnlyLocation');
-INSERT INTO "PhysicalLocation" ("_NAME", "hasPhysicalLocation_RefObjectName") VALUES ('lost_pose', 'station');
+INSERT INTO "PhysicalLocation" ("_NAME", "hasPhysicalLocation_RefObject") VALUES ('lost_pose', 'station');
 INSERT INTO "PoseLocation" ("_NAME", "hasPoseLocation_Point", "hasPoseLocation_XAxis", "hasPoseLocation_ZAxis") VALUES ('lost_pose', 'lost_pose_Point', 'lost_pose_XAxis', 'lost_pose_ZAxis');
 INSERT INTO "PoseOnlyLocation" ("_NAME") VALUES ('lost_pose');
 

@@ -56,10 +56,10 @@ CREATE TABLE "Vector" (
 
 CREATE TABLE "PhysicalLocation" (
     "_NAME" TEXT NOT NULL,
-    "hasPhysicalLocation_RefObjectName" TEXT NOT NULL,
+    "hasPhysicalLocation_RefObject" TEXT NOT NULL,
     PRIMARY KEY ("_NAME"),
     CONSTRAINT "fk_PhysicalLocation__NAME" FOREIGN KEY ("_NAME") REFERENCES "DataThing" ("_NAME"),
-    CONSTRAINT "fk_PhysicalLocation_hasPhysicalLocation_RefObjectName" FOREIGN KEY ("hasPhysicalLocation_RefObjectName") REFERENCES "SolidObject" ("_NAME")
+    CONSTRAINT "fk_PhysicalLocation_hasPhysicalLocation_RefObject" FOREIGN KEY ("hasPhysicalLocation_RefObject") REFERENCES "SolidObject" ("_NAME")
 ) STRICT;
 
 CREATE TABLE "PoseLocation" (
@@ -223,7 +223,7 @@ SELECT "name", "ref", "x", "y", "z",
     "vzx" * "vxy" - "vzy" * "vxx" AS "vyz",
     "vzx", "vzy", "vzz"
 FROM (
-    SELECT so."_NAME" AS "name", loc."hasPhysicalLocation_RefObjectName" AS "ref",
+    SELECT so."_NAME" AS "name", loc."hasPhysicalLocation_RefObject" AS "ref",
         CAST(pt."hasPoint_X" AS REAL) AS "x",
         CAST(pt."hasPoint_Y" AS REAL) AS "y",
         CAST(pt."hasPoint_Z" AS REAL) AS "z",
@@ -253,7 +253,7 @@ WITH RECURSIVE chain ("name", "root", "depth", "x", "y", "z", "vxx", "vxy", "vxz
         CAST(0 AS REAL), CAST(0 AS REAL), CAST(1 AS REAL)
     FROM "SolidObject" so
     JOIN "PhysicalLocation" loc ON loc."_NAME" = so."hasSolidObject_PrimaryLocation"
-    WHERE loc."hasPhysicalLocation_RefObjectName" = so."_NAME"
+    WHERE loc."hasPhysicalLocation_RefObject" = so."_NAME"
     UNION ALL
     SELECT d."name", r."root", r."depth" + 1,
         r."x" + r."vxx" * d."x" + r."vyx" * d."y" + r."vzx" * d."z",
@@ -302,5 +302,5 @@ INSERT INTO "_kdsl_object" ("position", "name", "kind") VALUES (24, 'DirectPose'
 INSERT INTO "_kdsl_object" ("position", "name", "kind") VALUES (25, 'ComposedPose', 'view');
 
 -- The schema version, last: a schema without it was never finished.
-INSERT INTO "_kdsl_schema" ("schema_hash", "model") VALUES ('3dd8d0ba2eb579c73ee304862e820e6c09c82a4fcb9c8a5511e0a72a87b901ea', 'Cell');
+INSERT INTO "_kdsl_schema" ("schema_hash", "model") VALUES ('5f40c8eda7a0da9f775601fdb65c994a8877dee567a3b8eb5d8d6491875b473e', 'Cell');
 COMMIT;
