@@ -206,3 +206,27 @@ def test_mutated_models_never_crash(tmp_path: Path) -> None:
                 check_model(loaded.model, loaded.diagnostics, loaded.sources)
             for d in loaded.diagnostics:
                 assert d.span is None or d.span.line >= 1
+
+
+def test_every_code_is_documented() -> None:
+    from kdsl.diagnostics import CODES
+
+    text = (ROOT / "docs" / "diagnostics.md").read_text(encoding="utf-8")
+    documented = set(re.findall(r"\bKD\d{3}\b", text))
+    for lo, hi in re.findall(r"\bKD(\d{3})–KD(\d{3})\b", text):  # a range such as KD601–KD608
+        documented |= {f"KD{n:03d}" for n in range(int(lo), int(hi) + 1)}
+    assert set(CODES) <= documented, f"codes missing from docs/diagnostics.md: {sorted(set(CODES) - documented)}"
+
+
+def test_kitting_model_has_no_errors() -> None:
+    from kdsl.check import check_model
+    from kdsl.frontend.loader import load_model
+
+    if not (KITTING / "model.kdsl").is_file():
+        pytest.skip("the kitting model is not there yet")
+    loaded = load_model(KITTING)
+    assert loaded.model is not None
+    if not loaded.diagnostics.has_errors:
+        check_model(loaded.model, loaded.diagnostics, loaded.sources)
+    errors = [f"{d.span}: {d.code} {d.message}" for d in loaded.diagnostics if d.is_error]
+    assert not errors, "\n".join(errors)

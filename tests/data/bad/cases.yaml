@@ -332,3 +332,12 @@ world-too-many-values:
   expect:
     - KD102 model.kdsl:22:21
     - KD114 model.kdsl:23:13
+yaml-semantic-errors:
+  about: "the YAML spelling: findings point at the name inside the YAML scalar"
+  expect:
+    - KD101 model.yaml:5:23
+    - KD101 model.yaml:9:34
+    - KD108 model.yaml:14:33
+    - KD101 model.yaml:15:9
+    - KD109 model.yaml:21:35
+    - KD101 model.yaml:28:21
