@@ -19,8 +19,9 @@ from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
 from kdsl import ir
 from kdsl.diagnostics import Diagnostics, did_you_mean
 from kdsl.frontend.files import FileItems, display_path
-from kdsl.frontend.yaml_nodes import Field, YamlDoc, is_null, is_quoted
-from kdsl.syntax.parser import MAX_DEPTH, name_pattern, parse_fragment
+from kdsl.frontend.yaml_nodes import Field, YamlDoc, is_null
+from kdsl.frontend.yaml_world import WorldReader
+from kdsl.syntax.parser import parse_fragment
 from kdsl.syntax.transformer import ToIR
 
 SECTIONS = (
@@ -37,7 +38,6 @@ SECTIONS = (
     "usecases",
     "settings",
 )
-INSTANCE_KEYS = ("class", "name", "slots")  # reserved in a world instance; other keys are attributes
 
 
 def read_yaml(path: Path, text: str, diags: Diagnostics) -> FileItems:
@@ -48,11 +48,12 @@ def read_yaml(path: Path, text: str, diags: Diagnostics) -> FileItems:
     if root is None:
         return out
     reader = _Reader(doc, out)
-    sections = doc.mapping(root, "a model file", hint=f"a model file is a mapping of sections: {', '.join(SECTIONS)}")
+    listed = ", ".join(SECTIONS)
+    sections = doc.mapping(root, "a model file", hint=f"a model file is a mapping of sections: {listed}")
     seen: set[str] = set()
     for f in sections or ():
         if f.name not in SECTIONS:
-            doc.error(f.key, f"unknown section '{f.name}'", did_you_mean(f.name, SECTIONS) or f"the sections are: {', '.join(SECTIONS)}")
+            doc.error(f.key, f"unknown section '{f.name}'", did_you_mean(f.name, SECTIONS) or f"the sections are: {listed}")
             continue
         if f.name in seen:
             doc.error(f.key, f"section '{f.name}' appears twice in this file", "merge the two into one")
@@ -63,6 +64,16 @@ def read_yaml(path: Path, text: str, diags: Diagnostics) -> FileItems:
     return out
 
 
+_HINTS = {
+    "param": "write a parameter as 'name: Type'",
+    "params": "write parameters as {robot: Robot, part: Part}",
+    "units": "write units as {length: meter, angle: degree}",
+    "type": "write 'Name: decimal > 0', 'Name: [a, b]' or a mapping with 'is' or 'enum'",
+    "enum": "write 'Name: [a, b, c]'",
+    "failure effect": "write '- {effect: Downtime, severity: 9}'",
+}
+
+
 class _Reader:
     """Reads the sections of one file into ``out``, one method per section or construct."""
 
@@ -70,6 +81,7 @@ class _Reader:
         self.doc = doc
         self.out = out
         self.ir = ToIR(doc.file, doc.diags)
+        self.world = WorldReader(doc, self.ir)
         self._section_key: Node | None = None
 
     # ------------------------------------------------------------ helpers
@@ -110,21 +122,27 @@ class _Reader:
         return self.doc.text_of(f.value, f"the doc of {what}") if f is not None else None
 
     def opt(self, fields: dict[str, Field], key: str, read: Callable[[Node, str], object], what: str, default=None):
+        """``read`` the value of an optional key, or ``default`` when it is absent."""
         f = fields.get(key)
         return read(f.value, what) if f is not None else default
+
+    def rows(self, fields: dict[str, Field], key: str, rule: str, what: str) -> tuple:
+        """The DSL strings listed under ``key`` (conditions, effects, commands), as IR."""
+        f = fields.get(key)
+        return self.fragments(f.value, rule, what) if f is not None else ()
 
     def params(self, node: Node, what: str) -> tuple[ir.Param, ...]:
         """``{robot: Robot, part: Part}``, or a list of one-entry mappings ``[{robot: Robot}, ...]``."""
         if isinstance(node, SequenceNode):
             pairs: list[Field] = []
             for item in self.doc.sequence(node, what) or ():
-                entries = self.doc.mapping(item, f"a parameter of {what}", hint="write a parameter as 'name: Type'")
+                entries = self.doc.mapping(item, f"a parameter of {what}", hint=_HINTS["param"])
                 if entries is not None and len(entries) != 1:
                     self.doc.error(item, f"a parameter of {what} is one 'name: Type' entry")
                     continue
                 pairs.extend(entries or ())
         else:
-            pairs = self.doc.mapping(node, f"the parameters of {what}", hint="write parameters as {robot: Robot, part: Part}") or []
+            pairs = self.doc.mapping(node, f"the parameters of {what}", hint=_HINTS["params"]) or []
         out = []
         for f in pairs:
             name = self.doc.name_of(f.key, f"a parameter of {what}")
@@ -141,14 +159,15 @@ class _Reader:
                 self.out.imports.append((path, self.doc.span(item)))
 
     def section_ontology(self, node: Node) -> None:
-        fields = self.doc.fields(node, "the ontology header", ("name", "doc", "units", "namespace", "version"), ("name",), owner=self._section_key)
+        keys = ("name", "doc", "units", "namespace", "version")
+        fields = self.doc.fields(node, "the ontology header", keys, ("name",), owner=self._section_key)
         if not fields or "name" not in fields:
             return
         name_node = fields["name"].value
         name = self.doc.name_of(name_node, "the ontology")
         units = []
         if "units" in fields:
-            for f in self.doc.mapping(fields["units"].value, "the units", hint="write units as {length: meter, angle: degree}") or ():
+            for f in self.doc.mapping(fields["units"].value, "the units", hint=_HINTS["units"]) or ():
                 quantity = self.doc.name_of(f.key, "a quantity")
                 unit = self.doc.name_of(f.value, f"the unit of {f.name}")
                 if quantity is not None and unit is not None:
@@ -177,12 +196,13 @@ class _Reader:
             if isinstance(value, ScalarNode) and not is_null(value):
                 self._restriction(name, value, None, span)
                 continue
-            fields = self.doc.fields(value, f"type '{name}'", ("is", "enum", "doc"), hint="write 'Name: decimal > 0', 'Name: [a, b]' or a mapping with 'is' or 'enum'")
+            fields = self.doc.fields(value, f"type '{name}'", ("is", "enum", "doc"), hint=_HINTS["type"])
             if fields is None:
                 continue
             doc = self.doc_of(fields, f"type '{name}'")
             if ("is" in fields) == ("enum" in fields):
-                self.doc.error(f.key, f"type '{name}' needs either 'is' (a restriction) or 'enum' (its values)", "for example 'is: decimal > 0' or 'enum: [meter, inch]'")
+                message = f"type '{name}' needs either 'is' (a restriction) or 'enum' (its values)"
+                self.doc.error(f.key, message, "for example 'is: decimal > 0' or 'enum: [meter, inch]'")
             elif "is" in fields:
                 self._restriction(name, fields["is"].value, doc, span)
             else:
@@ -194,14 +214,16 @@ class _Reader:
             if isinstance(f.value, SequenceNode):
                 self._enum(name, f.value, None, span)
                 continue
-            fields = self.doc.fields(f.value, f"enumeration '{name}'", ("values", "doc"), ("values",), hint="write 'Name: [a, b, c]'", owner=f.key)
+            what = f"enumeration '{name}'"
+            fields = self.doc.fields(f.value, what, ("values", "doc"), ("values",), hint=_HINTS["enum"], owner=f.key)
             if fields and "values" in fields:
-                self._enum(name, fields["values"].value, self.doc_of(fields, f"enumeration '{name}'"), span)
+                self._enum(name, fields["values"].value, self.doc_of(fields, what), span)
 
     def _restriction(self, name: str, node: Node, doc: str | None, span: ir.Span) -> None:
         parsed = self.fragment(node, "type_def", f"the restriction of type '{name}'", prefix="type T = ")
         if isinstance(parsed, ir.SimpleType):
-            self.out.items.append(ir.SimpleType(name=name, base=parsed.base, bounds=parsed.bounds, doc=doc or parsed.doc, span=span))
+            doc = doc or parsed.doc
+            self.out.items.append(ir.SimpleType(name=name, base=parsed.base, bounds=parsed.bounds, doc=doc, span=span))
 
     def _enum(self, name: str, node: Node, doc: str | None, span: ir.Span) -> None:
         values = self.names(node, f"a value of enumeration '{name}'")
@@ -216,7 +238,8 @@ class _Reader:
                 continue
             attrs = []
             if "attributes" in fields:
-                for aname, af in self.entries(fields["attributes"].value, f"the attributes of {what}", "an attribute"):
+                listed = self.entries(fields["attributes"].value, f"the attributes of {what}", "an attribute")
+                for aname, af in listed:
                     attr = self._attribute(aname, af)
                     if attr is not None:
                         attrs.append(attr)
@@ -251,7 +274,8 @@ class _Reader:
             fields = self.doc.fields(f.value, what, ("params", "doc", "holds when"))
             if fields is None:
                 continue
-            definition = self.opt(fields, "holds when", lambda n, w: self.fragment(n, "formula", w), f"the definition of {what}")
+            holds = fields.get("holds when")
+            definition = self.fragment(holds.value, "formula", f"the definition of {what}") if holds else None
             self.out.items.append(
                 ir.Predicate(
                     name=name,
@@ -305,7 +329,7 @@ class _Reader:
             if fields is None:
                 continue
             failures = []
-            for item in self.opt(fields, "failures", self.doc.sequence, f"the failure modes of {what}", None) or ():
+            for item in self.opt(fields, "failures", self.doc.sequence, f"the failure modes of {what}") or ():
                 mode = self._failure(item, what)
                 if mode is not None:
                     failures.append(mode)
@@ -314,9 +338,9 @@ class _Reader:
                     name=name,
                     params=self.opt(fields, "params", self.params, what, ()),
                     doc=self.doc_of(fields, what),
-                    preconditions=self.opt(fields, "requires", lambda n, w: self.fragments(n, "condition", w), f"a precondition of {what}", ()),
-                    effects=self.opt(fields, "effects", lambda n, w: self.fragments(n, "effect", w), f"an effect of {what}", ()),
-                    commands=self.opt(fields, "robot commands", lambda n, w: self.fragments(n, "command_line", w), f"a robot command of {what}", ()),
+                    preconditions=self.rows(fields, "requires", "condition", f"a precondition of {what}"),
+                    effects=self.rows(fields, "effects", "effect", f"an effect of {what}"),
+                    commands=self.rows(fields, "robot commands", "command_line", f"a robot command of {what}"),
                     failures=tuple(failures),
                     span=self.doc.span(f.key),
                 )
@@ -330,8 +354,9 @@ class _Reader:
             return None
         description = self.doc.text_of(fields["failure"].value, f"the description of {what}")
         effects = []
-        for item in self.opt(fields, "effects", self.doc.sequence, f"the effects of {what}", None) or ():
-            ef = self.doc.fields(item, f"an effect of {what}", ("effect", "severity"), ("effect", "severity"), hint="write '- {effect: Downtime, severity: 9}'")
+        for item in self.opt(fields, "effects", self.doc.sequence, f"the effects of {what}") or ():
+            keys = ("effect", "severity")
+            ef = self.doc.fields(item, f"an effect of {what}", keys, keys, hint=_HINTS["failure effect"])
             if ef and "effect" in ef and "severity" in ef:
                 text = self.doc.text_of(ef["effect"].value, "a failure effect")
                 severity = self.doc.int_of(ef["severity"].value, "a severity")
@@ -341,10 +366,10 @@ class _Reader:
             return None
         return ir.FailureMode(
             description=description,
-            occurrence=self.opt(fields, "occurrence", lambda n, w: self.doc.decimal_of(n, w, suffix="%"), "the occurrence"),
+            occurrence=self.opt(fields, "occurrence", self.doc.percent_of, "the occurrence"),
             causes=self.opt(fields, "causes", self.texts, "a cause", ()),
             effects=tuple(effects),
-            detected_by=self.opt(fields, "detected by", lambda n, w: self.fragments(n, "detector", w), "a detecting predicate", ()),
+            detected_by=self.rows(fields, "detected by", "detector", "a detecting predicate"),
             contingency=self.opt(fields, "contingency", self.doc.name_of, "the contingency"),
             doc=self.doc_of(fields, what),
             span=self.doc.span(node),
@@ -360,121 +385,20 @@ class _Reader:
             world = []
             if "world" in fields:
                 for iname, inf in self.entries(fields["world"].value, f"the world of {what}", "a world instance"):
-                    inst = self._instance(inf.value, iname, inf.key, 0)
+                    inst = self.world.instance(inf.value, iname, inf.key)
                     if inst is not None:
                         world.append(inst)
             self.out.items.append(
                 ir.Scenario(
                     name=name,
                     doc=self.doc_of(fields, what),
-                    objects=self.opt(fields, "objects", self._objects, what, ()),
-                    init=self.opt(fields, "init", lambda n, w: self.fragments(n, "condition", w), f"an init fact of {what}", ()),
-                    goal=self.opt(fields, "goal", lambda n, w: self.fragments(n, "condition", w), f"a goal of {what}", ()),
+                    objects=self.opt(fields, "objects", self.world.objects, what, ()),
+                    init=self.rows(fields, "init", "condition", f"an init fact of {what}"),
+                    goal=self.rows(fields, "goal", "condition", f"a goal of {what}"),
                     world=tuple(world),
                     span=self.doc.span(f.key),
                 )
             )
-
-    def _objects(self, node: Node, what: str) -> tuple[ir.ObjectDecl, ...]:
-        """``robot_1: Robot`` and ``part_a_1, part_a_2: Part`` lines, in order."""
-        out = []
-        for f in self.doc.mapping(node, f"the objects of {what}", hint="write objects as 'name: Type' lines") or ():
-            type_ = self.doc.name_of(f.value, f"the type of {f.name}")
-            if type_ is None or not isinstance(f.key.value, str):
-                continue
-            locate = self.doc.locate(f.key)
-            offset = 0
-            for part in f.key.value.split(","):
-                lead = len(part) - len(part.lstrip())
-                name = part.strip()
-                start = offset + lead
-                offset += len(part) + 1
-                if not name_pattern().fullmatch(name):
-                    self.doc.error(f.key, f"'{name}' is not a valid object name", "names are letters, digits and '_', joined by single '-'; separate several with ','")
-                    continue
-                (line, col), (end_line, end_col) = locate(start), locate(start + len(name) - 1)
-                span = ir.Span(file=self.doc.file, line=line, column=col, end_line=end_line, end_column=end_col + 1)
-                out.append(ir.ObjectDecl(name=name, type=type_, span=span))
-        return tuple(out)
-
-    def _instance(self, node: Node, name: str, key: Node, depth: int) -> ir.Instance | None:
-        """A top-level world instance: ``name: Class`` or ``name: {class: Class, Attr: value, ...}``."""
-        span = self.doc.span(key)
-        if isinstance(node, ScalarNode) and not is_null(node):
-            cls = self.doc.name_of(node, f"the class of {name}")
-            return ir.Instance(name=name, cls=cls, span=span) if cls is not None else None
-        if not isinstance(node, MappingNode):
-            self.doc.wrong_kind(node, "a class name or a mapping with 'class:'", f"world instance '{name}'")
-            return None
-        built = self._nested(node, depth, top=name, owner=key)
-        return built.model_copy(update={"name": name, "span": span}) if built is not None else None
-
-    def _nested(self, node: MappingNode, depth: int, top: str | None = None, owner: Node | None = None) -> ir.Instance | None:
-        what = f"world instance '{top}'" if top else "a nested instance"
-        if depth > MAX_DEPTH:
-            self.doc.error(node, f"instances are nested deeper than {MAX_DEPTH} levels", code="KD009")
-            return None
-        entries = self.doc.mapping(node, what)
-        if entries is None:
-            return None
-        cls_node = name_node = None
-        slots: list[ir.Slot] = []
-        given: set[str] = set()
-        for f in entries:
-            if f.name == "class":
-                cls_node = f.value
-            elif f.name == "name":
-                if top:
-                    self.doc.error(f.key, f"the name of {what} is its key; 'name' is only for nested instances", "an attribute called 'name' goes under 'slots:'")
-                name_node = f.value
-            elif f.name == "slots":
-                for sf in self.doc.mapping(f.value, f"the slots of {what}", hint="'slots' holds 'Attribute: value' lines") or ():
-                    slots.extend(self._slot(sf, depth))
-            elif f.name in given:
-                self.doc.error(f.key, f"'{f.name}' appears twice in {what}", "give the attribute several values as a list: 'Attr: [a, b]' or one '- item' per line")
-            else:
-                given.add(f.name)
-                slots.extend(self._slot(f, depth))
-        if cls_node is None:
-            self.doc.error(owner or node, f"{what} needs 'class'", "a world instance names its class: 'class: PoseLocation'")
-            return None
-        cls = self.doc.name_of(cls_node, f"the class of {what}")
-        name = self.doc.name_of(name_node, f"the name of {what}") if name_node is not None and not top else ""
-        if cls is None or name is None:
-            return None
-        return ir.Instance(name=name, cls=cls, slots=tuple(slots), span=self.doc.span(cls_node))
-
-    def _slot(self, f: Field, depth: int) -> list[ir.Slot]:
-        attr = self.doc.name_of(f.key, "an attribute")
-        value = self._value(f.value, depth + 1, f"the value of {f.name}")
-        if attr is None or value is None:
-            return []
-        return [ir.Slot(attribute=attr, value=value, span=self.doc.span(f.key))]
-
-    def _value(self, node: Node, depth: int, what: str) -> ir.Value | None:
-        """A world or setting value: a quoted text, a number, true/false, a name, a list, an instance."""
-        if isinstance(node, MappingNode):
-            return self._nested(node, depth)
-        if isinstance(node, SequenceNode):
-            if depth > MAX_DEPTH:
-                self.doc.error(node, f"lists are nested deeper than {MAX_DEPTH} levels", code="KD009")
-                return None
-            items = [self._value(i, depth + 1, what) for i in self.doc.sequence(node, what) or ()]
-            return ir.ListValue(items=tuple(i for i in items if i is not None), span=self.doc.span(node))
-        if is_quoted(node):
-            return ir.String(value=node.value, span=self.doc.span(node))
-        if is_null(node):
-            self.doc.error(node, f"{what} is missing", "write a value after the ':'")
-            return None
-        if not isinstance(node, ScalarNode) or node.style:  # a block scalar (| or >) is a text
-            return ir.String(value=node.value, span=self.doc.span(node)) if isinstance(node, ScalarNode) else None
-        hint = "a text is written in quotes (\"...\"); a nested instance is a mapping with 'class:'"
-        tree, error = parse_fragment(node.value, "value", self.doc.file, locate=self.doc.locate(node))
-        value = self.ir.transform(tree) if error is None else None
-        if not isinstance(value, (ir.Number, ir.Bool, ir.Ref)):
-            self.doc.error(node, f"{what} '{node.value}' is not a number, true/false or a name", hint)
-            return None
-        return value
 
     # ------------------------------------------------------------ use cases and settings
     def section_usecases(self, node: Node) -> None:
@@ -497,6 +421,6 @@ class _Reader:
 
     def section_settings(self, node: Node) -> None:
         for name, f in self.entries(node, "settings", "a setting"):
-            value = self._value(f.value, 0, f"the value of setting '{name}'")
+            value = self.world.value(f.value, 0, f"the value of setting '{name}'")
             if value is not None:
                 self.out.items.append(ir.Setting(name=name, value=value, span=self.doc.span(f.key)))

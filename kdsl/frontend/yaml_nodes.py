@@ -73,12 +73,14 @@ class YamlDoc:
             problem = e.problem or e.context or "invalid YAML"
             span = self._mark_span(mark) if mark is not None else None
             char = self.text[mark.index] if mark is not None and mark.index < len(self.text) else ""
-            self.diags.error("KD011", _yaml_message(problem, e.context), span, hint=_yaml_hint(problem, e.context, char))
+            hint = _yaml_hint(problem, e.context, char)
+            self.diags.error("KD011", _yaml_message(problem, e.context), span, hint=hint)
         except yaml.reader.ReaderError as e:
             line, col = self._index_position(e.position)
             span = ir.Span(file=self.file, line=line, column=col, end_line=line, end_column=col + 1)
             ch = chr(e.character) if isinstance(e.character, int) else str(e.character)
-            self.diags.error("KD011", f"character {ch!r} (U+{ord(ch[:1] or ' '):04X}) is not allowed in YAML", span, hint="remove it, or write it as an escape in a double-quoted string")
+            message = f"character {ch!r} (U+{ord(ch[:1] or ' '):04X}) is not allowed in YAML"
+            self.diags.error("KD011", message, span, hint="remove it, or write it as an escape in a double-quoted string")
         except yaml.YAMLError as e:  # pragma: no cover - every YAML error PyYAML raises is one of the above
             self.diags.error("KD011", str(e).splitlines()[0], ir.Span(file=self.file, line=1, column=1))
         except RecursionError:
@@ -93,9 +95,9 @@ class YamlDoc:
         for event in yaml.parse(self.text, Loader=_Loader):
             if isinstance(event, yaml.AliasEvent):
                 found = True
-                s, e = event.start_mark, event.end_mark
-                span = ir.Span(file=self.file, line=s.line + 1, column=s.column + 1, end_line=e.line + 1, end_column=e.column + 1)
-                self.diags.error("KD012", f"alias '*{event.anchor}' repeats another node", span, hint="kdsl models do not use YAML anchors and aliases; write the value out")
+                span = self._marks_span(event.start_mark, event.end_mark)
+                hint = "kdsl models do not use YAML anchors and aliases; write the value out"
+                self.diags.error("KD012", f"alias '*{event.anchor}' repeats another node", span, hint=hint)
         return found
 
     def _mark_span(self, mark) -> ir.Span:
@@ -113,14 +115,15 @@ class YamlDoc:
         return line, index - (before.rfind("\n") + 1) + 1
 
     # ------------------------------------------------------------ spans
-    def span(self, node: Node) -> ir.Span:
-        s, e = node.start_mark, node.end_mark
+    def _marks_span(self, s, e) -> ir.Span:
         return ir.Span(file=self.file, line=s.line + 1, column=s.column + 1, end_line=e.line + 1, end_column=e.column + 1)
+
+    def span(self, node: Node) -> ir.Span:
+        return self._marks_span(node.start_mark, node.end_mark)
 
     def entry_span(self, f: Field) -> ir.Span:
         """From the start of the key to the end of the value (a parameter, a unit)."""
-        s, e = f.key.start_mark, f.value.end_mark
-        return ir.Span(file=self.file, line=s.line + 1, column=s.column + 1, end_line=e.line + 1, end_column=e.column + 1)
+        return self._marks_span(f.key.start_mark, f.value.end_mark)
 
     def locate(self, node: ScalarNode, prefix: int = 0) -> Locate:
         """Map an offset in ``prefix`` characters + the scalar's value to a (line, column) of the file.
@@ -236,7 +239,8 @@ class YamlDoc:
         out: dict[str, Field] = {}
         for f in entries:
             if f.name not in allowed:
-                self.error(f.key, f"unknown key '{f.name}' in {what}", did_you_mean(f.name, allowed) or f"the keys are: {', '.join(allowed)}")
+                hint = did_you_mean(f.name, allowed) or f"the keys are: {', '.join(allowed)}"
+                self.error(f.key, f"unknown key '{f.name}' in {what}", hint)
             elif f.name in out:
                 self.error(f.key, f"'{f.name}' appears twice in {what}", "keep one of them")
             else:
@@ -259,7 +263,8 @@ class YamlDoc:
             self.wrong_kind(node, "a name", what)
             return None
         if not name_pattern().fullmatch(node.value):
-            self.error(node, f"'{node.value}' is not a valid name for {what}", "names are letters, digits and '_', joined by single '-'")
+            hint = "names are letters, digits and '_', joined by single '-'"
+            self.error(node, f"'{node.value}' is not a valid name for {what}", hint)
             return None
         return node.value
 
@@ -281,6 +286,10 @@ class YamlDoc:
             return None
         return int(number)
 
+    def percent_of(self, node: Node, what: str) -> Decimal | None:
+        """``60%`` (or ``60``): a percentage."""
+        return self.decimal_of(node, what, suffix="%")
+
     def decimal_of(self, node: Node, what: str, suffix: str = "") -> Decimal | None:
         """A number from its text, as the DSL reads it (``0.70`` stays ``Decimal('0.70')``)."""
         text = node.value.strip() if isinstance(node, ScalarNode) else None
@@ -295,7 +304,8 @@ class YamlDoc:
             self.error(node, f"{what} must be a number")
             return None
         if value and abs(value.adjusted()) > MAX_EXPONENT:  # as the DSL: targets write numbers out in full
-            self.error(node, f"number {text} is out of range", f"numbers are between 1e-{MAX_EXPONENT} and 1e{MAX_EXPONENT} in size, as doubles are", code="KD010")
+            hint = f"numbers are between 1e-{MAX_EXPONENT} and 1e{MAX_EXPONENT} in size, as doubles are"
+            self.error(node, f"number {text} is out of range", hint, code="KD010")
             return None
         return value
 

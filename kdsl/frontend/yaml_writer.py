@@ -15,7 +15,7 @@ from typing import Iterable
 from kdsl import ir
 from kdsl.frontend.files import merge_repeated
 from kdsl.frontend.yaml_layout import Entry, Mapping, Scalar, Seq, Writer, YNode
-from kdsl.frontend.yaml_front import INSTANCE_KEYS
+from kdsl.frontend.yaml_world import INSTANCE_KEYS
 from kdsl.syntax import printer as p
 
 _SECTION_OF = {
@@ -67,7 +67,8 @@ def value(v: ir.Value) -> YNode:
     if isinstance(v, ir.String):
         return Scalar(v.value, "string")
     if isinstance(v, ir.ListValue):
-        return Seq([value(i) for i in v.items], flow=not any(isinstance(i, ir.Instance) for i in v.items), nodes=list(v.items))
+        instances = any(isinstance(i, ir.Instance) for i in v.items)  # one per line, in block style
+        return Seq([value(i) for i in v.items], flow=not instances, nodes=list(v.items))
     if isinstance(v, ir.Instance):
         return instance(v, nested=True)
     raise TypeError(f"{type(v).__name__} has no YAML spelling outside robot commands")
@@ -128,7 +129,9 @@ def klass(c: ir.Class) -> Mapping:
         attrs = Mapping(flow=False)
         for a in c.attributes:
             spec = dsl(p.attribute_type(a))
-            attrs.add(a.name, spec if a.doc is None else Mapping([Entry("type", spec), Entry("doc", text(a.doc))], flow=False), a)
+            if a.doc is not None:
+                spec = Mapping([Entry("type", spec), Entry("doc", text(a.doc))], flow=False)
+            attrs.add(a.name, spec, a)
         m.add("attributes", attrs)
     m.flow = c.doc is None and not c.attributes
     return m
@@ -185,7 +188,10 @@ def failure(f: ir.FailureMode) -> Mapping:
     if f.causes:
         m.add("causes", Seq([text(c) for c in f.causes], flow=False))
     if f.effects:
-        effects = [Mapping([Entry("effect", text(e.description)), Entry("severity", Scalar(str(e.severity), "plain"))]) for e in f.effects]
+        effects = [
+            Mapping([Entry("effect", text(e.description)), Entry("severity", Scalar(str(e.severity), "plain"))])
+            for e in f.effects
+        ]
         m.add("effects", Seq(effects, flow=False, nodes=list(f.effects)))
     if f.detected_by:
         m.add("detected by", Seq([dsl(p.detector(d)) for d in f.detected_by]), f.detected_by[0])

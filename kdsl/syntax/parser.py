@@ -279,7 +279,8 @@ def parse_fragment(
         pos = e.pos_in_stream or 0
         ch = source[pos] if pos < len(source) else "?"
         hint = "strings are written in double quotes" if ch == "'" else None
-        return None, Diagnostic("KD001", f"unexpected character {ch!r}", _fragment_span(file, locate, pos, pos + 1), hint=hint)
+        span = _fragment_span(file, locate, pos, pos + 1)
+        return None, Diagnostic("KD001", f"unexpected character {ch!r}", span, hint=hint)
     except UnexpectedToken as e:
         tok = e.token
         if tok.type in ("$END", "_NL", "_DEDENT") or (tok.start_pos or 0) >= len(body):
@@ -310,7 +311,9 @@ def _fragment_eof(body: str, file: str, locate: Locate, expected: set[str]) -> D
 
 def _fragment_expected(names: set[str]) -> str:
     words = _expected(names)
-    return words.replace("the end of the line", "the end of the text").replace("the end of the file", "the end of the text")
+    for end in ("the end of the line", "the end of the file"):
+        words = words.replace(end, "the end of the text")
+    return words
 
 
 def _fragment_span(file: str, locate: Locate, start: int, end: int) -> Span:

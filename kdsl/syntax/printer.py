@@ -365,7 +365,8 @@ _ITEM_WRITERS = {
 def model_items(model: ir.Model) -> list:
     """The top-level items of a whole model, in the order a single file would declare them."""
     items: list = [model.ontology] if model.ontology is not None else []
-    for section in ("types", "classes", "relations", "predicates", "functions", "actions", "scenarios", "usecases", "settings"):
+    sections = ("types", "classes", "relations", "predicates", "functions", "actions", "scenarios", "usecases")
+    for section in sections + ("settings",):
         items.extend(getattr(model, section))
     return items
 
