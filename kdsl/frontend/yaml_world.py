@@ -9,6 +9,8 @@ instance. A list of instances is how an attribute gets several of them.
 
 from __future__ import annotations
 
+import re
+
 from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
 
 from kdsl import ir
@@ -19,6 +21,7 @@ from kdsl.syntax.transformer import ToIR
 INSTANCE_KEYS = ("class", "name", "slots")  # taken in a world instance; its other keys are attributes
 
 
+_NUMBER = re.compile(r"-?[0-9]+(\.[0-9]+)?([eE][+-]?[0-9]+)?")  # the grammar's signed_number
 _HINTS = {
     "objects": "write objects as 'name: Type' lines",
     "object name": "names are letters, digits and '_', joined by single '-'; separate several with ','",
@@ -134,7 +137,15 @@ class WorldReader:
             return None
         if not isinstance(node, ScalarNode) or node.style:  # a block scalar (| or >) is a text
             return ir.String(value=node.value, span=self.doc.span(node)) if isinstance(node, ScalarNode) else None
-        tree, error = parse_fragment(node.value, "value", self.doc.file, locate=self.doc.locate(node))
+        text = node.value
+        if text in ("true", "false"):
+            return ir.Bool(value=text == "true", span=self.doc.span(node))
+        if _NUMBER.fullmatch(text):  # the common cases without the parser: what the grammar reads them as
+            number = self.doc.decimal_of(node, what)
+            return ir.Number(value=number, span=self.doc.span(node)) if number is not None else None
+        if name_pattern().fullmatch(text):
+            return ir.Ref(name=text, span=self.doc.span(node))
+        tree, error = parse_fragment(text, "value", self.doc.file, locate=self.doc.locate(node))
         value = self.ir.transform(tree) if error is None else None
         if not isinstance(value, (ir.Number, ir.Bool, ir.Ref)):
             self.doc.error(node, f"{what} '{node.value}' is not a number, true/false or a name", _HINTS["value"])
