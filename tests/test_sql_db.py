@@ -221,7 +221,8 @@ def test_reserved_words_mixed_case_and_strings_round_trip(target: Target, cell):
     items = t.execute(f"SELECT {q('_VALUE')} FROM {q('hasOrder_Items')} ORDER BY {q('_POSITION')}")
     assert [r[0] for r in items] == ["sku_a", "sku_b", "sku_a"]
     notes = t.execute(f"SELECT {q('_VALUE')} FROM {q('hasOrder_Notes')} ORDER BY {q('_POSITION')}")
-    assert [r[0] for r in notes] == ["first", "it's second"]
+    assert [r[0] for r in notes] == [v.value for v in want["Notes"].items]
+    assert notes[-1][0] == "tab\there  \nend  "  # a line break with blanks before it survives
     assert t.execute(f"SELECT {q('hasMixedCaseThing_camelCase')} FROM {q('MixedCaseThing')}") == [(-7,)]
     assert {"Order", "Table", "MixedCaseThing"} <= set(t.tables())
 
@@ -265,3 +266,12 @@ def test_decimal_values_keep_their_digits(sqlite_target: Target, kitting):
     for name, x in points.items():
         want = next(s.value.value for s in insts[name].slots if s.attribute == "X")
         assert Decimal(repr(x)) == want or abs(float(want) - x) < 1e-12
+
+
+def test_mysql_strings_survive_either_backslash_mode(mysql_target: Target, cell):
+    t = mysql_target
+    t.execute("SET SESSION sql_mode = CONCAT(@@sql_mode, ',NO_BACKSLASH_ESCAPES')")
+    _load(t, cell, "chain")
+    desc = next(s.value.value for s in world_instances(_scenario(cell, "chain"))["sku_a"].slots if s.attribute == "Description")
+    assert "\\" in desc
+    assert t.execute("SELECT `hasSku_Description` FROM `Sku` WHERE `_NAME` = 'sku_a'") == [(desc,)]

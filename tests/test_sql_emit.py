@@ -156,7 +156,9 @@ def test_long_constraint_names_are_shortened_deterministically():
 def test_literals_and_identifiers_per_dialect():
     assert SQLITE.ident('we"ird') == '"we""ird"' and MYSQL.ident("a`b") == "`a``b`"
     assert POSTGRESQL.string("O'Brien \\ x") == "'O''Brien \\ x'"
-    assert MYSQL.string("O'Brien \\ x") == "'O''Brien \\\\ x'"
+    assert MYSQL.string("O'Brien \\ x") == "_utf8mb4 X'4F27427269656E205C2078'"  # any backslash mode
+    assert SQLITE.string("a\nb") == "CAST(X'610A62' AS TEXT)"
+    assert POSTGRESQL.string("a\tb") == "convert_from(decode('610962', 'hex'), 'UTF8')"
     assert SQLITE.literal(Decimal("0.70")) == "0.7" and SQLITE.literal(Decimal("-1E+2")) == "-100"
     assert POSTGRESQL.literal(True) == "TRUE" and POSTGRESQL.literal(None) == "NULL"
 

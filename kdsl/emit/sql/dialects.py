@@ -26,7 +26,12 @@ class Dialect:
     inline_foreign_keys: bool = False  # in CREATE TABLE (SQLite cannot ALTER TABLE ADD CONSTRAINT)
     fk_suffix: str = ""
     boolean_check: bool = False  # no boolean type: CHECK (c IN (0, 1))
-    backslash_escapes: bool = False  # a backslash in a string literal escapes (MySQL's default)
+    # A backslash in a string literal escapes (MySQL's default, but not under the
+    # NO_BACKSLASH_ESCAPES mode): such strings are written as UTF-8 hex, the same in both.
+    backslash_escapes: bool = False
+    # A string given by its UTF-8 bytes in hex: for text with line breaks or other control
+    # characters (kept out of the script's lines, which are normalised) and, in MySQL, backslashes.
+    hex_string: str = "CAST(X'{hex}' AS TEXT)"
     begin: str = "BEGIN"
     transactional_ddl: bool = True  # MySQL commits at every CREATE: no transaction in schema.sql
     preamble: tuple[str, ...] = ()  # statements each script starts with, outside the transaction
@@ -42,10 +47,9 @@ class Dialect:
         return f"{q}{name.replace(q, q + q)}{q}"
 
     def string(self, text: str) -> str:
-        body = text.replace("'", "''")
-        if self.backslash_escapes:
-            body = body.replace("\\", "\\\\")
-        return f"'{body}'"
+        if not _plain(text) or (self.backslash_escapes and "\\" in text):
+            return self.hex_string.format(hex=text.encode("utf-8").hex().upper())
+        return "'" + text.replace("'", "''") + "'"
 
     def literal(self, value: object) -> str:
         if value is None:
@@ -55,6 +59,10 @@ class Dialect:
         if isinstance(value, (int, Decimal)):
             return format_number(value)
         return self.string(str(value))
+
+
+def _plain(text: str) -> bool:
+    return not any(ord(c) < 32 or 127 <= ord(c) < 160 or c in "\u2028\u2029" for c in text)
 
 
 SQLITE = Dialect(
@@ -92,6 +100,7 @@ POSTGRESQL = Dialect(
     defer_on=("SET CONSTRAINTS ALL DEFERRED",),
     defer_off=("SET CONSTRAINTS ALL IMMEDIATE",),  # checks the deferred ones now
     drop_table="DROP TABLE IF EXISTS {name} CASCADE",
+    hex_string="convert_from(decode('{hex}', 'hex'), 'UTF8')",
     run_hint="psql -v ON_ERROR_STOP=1 -f FILE DATABASE",
 )
 
@@ -109,6 +118,7 @@ MYSQL = Dialect(
     # enumeration values compare with case, as in the model and the other databases.
     table_suffix=" ENGINE=InnoDB DEFAULT CHARSET=utf8mb4 COLLATE=utf8mb4_bin",
     backslash_escapes=True,
+    hex_string="_utf8mb4 X'{hex}'",
     begin="START TRANSACTION",
     transactional_ddl=False,
     # MySQL cannot defer a foreign-key check; it can switch checks off for the session. The

@@ -63,9 +63,15 @@ class InsertView:
 
 
 def comment_lines(text: str | None) -> tuple[str, ...]:
+    """A doc string as ``--`` comment lines: a line break in it cannot end the comment."""
     if not text:
         return ()
     return tuple(line.strip() for line in text.strip().splitlines())
+
+
+def comment(text: str) -> str:
+    """Text for the rest of one ``--`` comment line."""
+    return " ".join(text.split())
 
 
 def check_sql(d: Dialect, check: Check) -> str:
@@ -139,7 +145,7 @@ def schema_view(rel: Relational, d: Dialect, poses: dict | None, model_name: str
     marker = insert_view(d, SCHEMA_TABLE, ("schema_hash", "model"), (schema_hash, model_name)) if schema_hash else None
     return {
         "dialect": d,
-        "model": model_name,
+        "model": comment(model_name),
         "tables": tables,
         "alters": alters,
         "poses": poses,
@@ -152,11 +158,12 @@ def schema_view(rel: Relational, d: Dialect, poses: dict | None, model_name: str
 def world_view(rel: Relational, d: Dialect, world: World, schema_hash: str) -> dict:
     clear = [d.ident(t.name) for t in reversed(rel.tables) if t.kind in ("class", "link")]
     groups = [
-        {"objects": ", ".join(g.objects), "cyclic": g.cyclic, "rows": [_row(d, r) for r in g.rows]} for g in world.groups
+        {"objects": comment(", ".join(g.objects)), "cyclic": g.cyclic, "rows": [_row(d, r) for r in g.rows]}
+        for g in world.groups
     ]
     return {
         "dialect": d,
-        "scenario": world.scenario,
+        "scenario": comment(world.scenario),
         "world_table": d.ident(WORLD_TABLE),
         "stamp": insert_view(d, WORLD_TABLE, ("scenario", "schema_hash"), (world.scenario, schema_hash)),
         "clear": clear,
