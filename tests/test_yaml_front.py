@@ -397,6 +397,16 @@ def test_export_is_deterministic_across_hash_seeds(tmp_path: Path) -> None:
     assert set(outs[0]) == {p.relative_to(KITTING_YAML).as_posix() for p in KITTING_YAML.rglob("*.yaml")}
 
 
+def test_export_refuses_to_write_over_its_own_model(tmp_path: Path) -> None:
+    (tmp_path / "model.kdsl").write_text("class Robot\n", encoding="utf-8")
+    run = subprocess.run(
+        [sys.executable, "-m", "kdsl", "export", "yaml", str(tmp_path), "--out", str(tmp_path)],
+        capture_output=True, text=True, cwd=ROOT,
+    )
+    assert run.returncode == 2 and "holds the model" in run.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["model.kdsl"]
+
+
 def test_export_refuses_a_folder_that_is_not_a_model(tmp_path: Path) -> None:
     (tmp_path / "notes.txt").write_text("keep me\n", encoding="utf-8")
     run = subprocess.run(

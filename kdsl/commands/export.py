@@ -25,6 +25,7 @@ MODEL_SUFFIXES = (".kdsl", ".yaml", ".yml")
 @dataclass
 class Export:
     files: dict[str, str] = field(default_factory=dict)  # relative path → text
+    inputs: list[Path] = field(default_factory=list)  # the model files read
     diagnostics: Diagnostics = field(default_factory=Diagnostics)
     sources: SourceCache = field(default_factory=SourceCache)
 
@@ -57,6 +58,7 @@ def export_model(model_dir: Path, spelling: str) -> Export:
     suffix = ".yaml" if spelling == "yaml" else ".kdsl"
     write: Callable = _writer(spelling)
     files = sorted({f.resolve() for f in loaded.files})
+    result.inputs = files
     root = Path(os.path.commonpath([f.parent for f in files]))
     for path in files:
         text = path.read_text(encoding="utf-8")
@@ -112,6 +114,9 @@ def register(app: typer.Typer) -> None:
         report(result.diagnostics, result.sources, fmt)
         if not result.ok:
             raise typer.Exit(EXIT_MODEL)
+        target = out.resolve()
+        if any(target == f.parent or target in f.parents for f in result.inputs):
+            fail_usage(f"refusing to write into {display_path(out)}: it holds the model being exported")
         try:
             write_export(result, out)
         except OSError as e:
