@@ -123,6 +123,8 @@ def wrapped(s: Scalar, first: int, indent: int) -> list[str] | None:
     """
     if s.kind not in ("text", "dsl"):
         return None
+    if s.kind == "dsl" and " and " not in s.text and " or " not in s.text:
+        return None  # a condition, effect or command reads best on one line, however long
     shown = scalar_text(s, False)
     if first + len(shown) <= WIDTH or shown.startswith('"'):
         return None

@@ -227,8 +227,7 @@ actions:
       - robot-with-no-endeffector(robot)
       - endeffectorholder-holds-endeffector(endeffectorholder, endeffector)
       - endeffectorholder-location(endeffectorholder, endeffectorchangingstation)
-      - endeffectorchangingstation-contains-endeffectorholder(endeffectorchangingstation,
-        endeffectorholder)
+      - endeffectorchangingstation-contains-endeffectorholder(endeffectorchangingstation, endeffectorholder)
     effects:
       - robot-empty(robot)
       - endeffector-location-robot(endeffector, robot)
@@ -261,8 +260,7 @@ actions:
       - robot-with-endeffector(robot, endeffector)
       - robot-empty(robot)
       - endeffectorholder-location(endeffectorholder, endeffectorchangingstation)
-      - endeffectorchangingstation-contains-endeffectorholder(endeffectorchangingstation,
-        endeffectorholder)
+      - endeffectorchangingstation-contains-endeffectorholder(endeffectorchangingstation, endeffectorholder)
       - endeffectorholder-empty(endeffectorholder)
     effects:
       - not endeffector-location-robot(endeffector, robot)

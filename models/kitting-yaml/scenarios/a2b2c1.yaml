@@ -19,10 +19,8 @@ scenarios:
     init:
       - endeffectorholder-location(tray_gripper_holder, changing_station_1)
       - endeffectorholder-location(part_gripper_holder, changing_station_1)
-      - endeffectorchangingstation-contains-endeffectorholder(changing_station_1,
-        tray_gripper_holder)
-      - endeffectorchangingstation-contains-endeffectorholder(changing_station_1,
-        part_gripper_holder)
+      - endeffectorchangingstation-contains-endeffectorholder(changing_station_1, tray_gripper_holder)
+      - endeffectorchangingstation-contains-endeffectorholder(changing_station_1, part_gripper_holder)
       - robot-with-no-endeffector(robot_1)
       - part-not-searched()
       - lbwekt-not-empty(empty_kit_tray_supply)
