@@ -31,7 +31,7 @@ def load(
         None,
         "--db",
         help="SQLAlchemy URL of the database: sqlite:///FILE, postgresql://USER@HOST/DB, mysql://USER@HOST/DB "
-        "[default: an SQLite file MODEL_DIR/.kdsl/world.sqlite].",
+        "(default: the SQLite file MODEL_DIR/.kdsl/world.sqlite).",
     ),
     replace: bool = typer.Option(
         False, "--replace", help="If the database holds kdsl tables of another model version, drop them first."

@@ -95,7 +95,7 @@ def explain(db: Database, error: BaseException) -> DbError:
     """A connection or statement error in the user's terms."""
     orig = getattr(error, "orig", None) or error
     text = str(orig).strip()
-    first = text.splitlines()[0] if text else type(orig).__name__
+    first = message(orig)
     low = text.lower()
     where = f"{db.url.host or 'localhost'}:{db.url.port or _default_port(db.dialect)}"
     code = orig.args[0] if getattr(orig, "args", None) and isinstance(orig.args[0], int) else None
@@ -127,6 +127,19 @@ def explain(db: Database, error: BaseException) -> DbError:
             hint="does its folder exist, and may kdsl write there?",
         )
     return DbError(f"database error ({db.shown}): {first}")
+
+
+def message(e: BaseException) -> str:
+    """The database's own words, on one line: pymysql errors carry (code, text); libpq repeats
+    the connection before its FATAL line."""
+    args = getattr(e, "args", ())
+    if len(args) == 2 and isinstance(args[0], int):
+        text = f"{args[1]} (error {args[0]})"
+    else:
+        text = str(getattr(e, "message", None) or e).strip()
+        if "FATAL:" in text:
+            text = text.split("FATAL:", 1)[1].strip()
+    return " ".join(text.splitlines()[0].split()) if text.strip() else type(e).__name__
 
 
 def _default_port(d: Dialect) -> int | str:

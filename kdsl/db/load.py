@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import sqlalchemy as sa
 from sqlalchemy.engine import Connection
 
-from kdsl.db.connect import Database, DbError, explain, open_database
+from kdsl.db.connect import Database, DbError, explain, message, open_database
 from kdsl.emit.sql import SqlEmitter
 from kdsl.emit.sql.statements import Statement, split
 from kdsl.emit.sql.views import VIEW_NAMES
@@ -61,6 +61,9 @@ def load_world(
     db = open_database(url)
     d = db.dialect
     schema_path, world_path = f"sql/{d.name}/schema.sql", f"sql/{d.name}/{scenario}-world.sql"
+    if world_path not in files:
+        names = sorted(p.rsplit("/", 1)[1][: -len("-world.sql")] for p in files if p.startswith(f"sql/{d.name}/") and p.endswith("-world.sql"))
+        raise DbError(f"the model has no scenario '{scenario}'", hint=f"its scenarios are: {', '.join(names) or '(none)'}")
     schema_text, world_text = files[schema_path], files[world_path]
     schema = [s for s in split(schema_text, d) if not s.framing]
     world = [s for s in split(world_text, d) if not s.framing]
@@ -89,7 +92,7 @@ def load_world(
     except _Failed as f:
         where = f" at line {f.statement.line} of {f.script}" if f.statement.line else ""
         raise DbError(
-            f"loading scenario {scenario} into {db.shown} failed{where}: {_first_line(f.error)}",
+            f"loading scenario {scenario} into {db.shown} failed{where}: {message(f.error)}",
             hint="the database is unchanged",
         ) from None
     except DbError:
@@ -219,16 +222,6 @@ def _unique(names) -> list[str]:  # type: ignore[no-untyped-def]
             seen.add(n)
             out.append(n)
     return out
-
-
-def _first_line(e: BaseException) -> str:
-    """The database's own message: pymysql errors carry (code, message), others a text."""
-    args = getattr(e, "args", ())
-    if len(args) == 2 and isinstance(args[0], int):
-        text = f"{args[1]} (error {args[0]})"
-    else:
-        text = str(getattr(e, "message", None) or e).strip()
-    return text.splitlines()[0] if text else type(e).__name__
 
 
 __all__ = ["DbError", "LoadResult", "load_world"]
