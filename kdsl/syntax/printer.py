@@ -255,11 +255,44 @@ def _predicate(out: _Lines, p: ir.Predicate) -> None:
     if p.doc is not None:
         out.add(1, string(p.doc))
     if p.definition is not None:
-        out.add(1, f"holds when {formula(p.definition)}", p.definition)
+        first, *rest = folded("    holds when ", formula(p.definition), "            ")
+        out.add(1, first.lstrip(), p.definition)
+        out.lines.extend(rest)
+
+
+def folded(head: str, text: str, indent: str, width: int = 100) -> list[str]:
+    """``head + text`` over several lines, broken before an 'and' / 'or' inside parentheses.
+
+    Inside parentheses a line break is free in the DSL; the lowest depth that fits is used.
+    """
+    if len(head) + len(text) <= width:
+        return [head + text]
+    candidates: dict[int, int] = {}
+    depth = 0
+    for i, ch in enumerate(text):
+        if ch == "(":
+            depth += 1
+        elif ch == ")":
+            depth -= 1
+        elif ch == " " and depth >= 1 and text.startswith(("and ", "or "), i + 1):
+            candidates[i] = depth
+    lines, start, limit = [], 0, width - len(head)
+    while len(text) - start > limit:
+        fits = [i for i in candidates if start + limit // 3 < i <= start + limit]
+        if not fits:
+            break
+        low = min(candidates[i] for i in fits)
+        cut = max(i for i in fits if candidates[i] == low)
+        lines.append(text[start:cut])
+        start, limit = cut + 1, width - len(indent)
+    lines.append(text[start:])
+    return [head + lines[0]] + [indent + line for line in lines[1:]]
 
 
 def _relation(out: _Lines, r: ir.Relation) -> None:
-    out.add(0, f"relation {r.name}({', '.join(r.params)}) = {formula(r.formula)}", r)
+    first, *rest = folded(f"relation {r.name}({', '.join(r.params)}) = ", formula(r.formula), "        ")
+    out.add(0, first, r)
+    out.lines.extend(rest)
     if r.doc is not None:
         out.add(1, string(r.doc))
 
