@@ -26,7 +26,7 @@ static rows, which the SQL emitter lays out after the class tables.
 from __future__ import annotations
 
 import hashlib
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from decimal import Decimal
 from functools import cached_property
 from typing import Callable, Literal, Sequence
@@ -40,7 +40,7 @@ OWNER, POSITION, VALUE = "_OWNER", "_POSITION", "_VALUE"
 MAX_IDENTIFIER = 63  # PostgreSQL's NAMEDATALEN - 1; MySQL allows 64, SQLite any length
 
 # kdsl's own bookkeeping tables (the schema version marker, the objects it created, the
-# scenario loaded); model names may not start with this prefix (see check_names).
+# scenario loaded); model names may not start with this prefix (kdsl/lower/sql_names.py).
 META_PREFIX = "_kdsl"
 SCHEMA_TABLE, OBJECT_TABLE, WORLD_TABLE = "_kdsl_schema", "_kdsl_object", "_kdsl_world"
 
@@ -389,149 +389,3 @@ def meta_tables() -> list[Table]:
 
 def lower(model: ir.Model) -> Relational:
     return Relational(model)
-
-
-@dataclass(frozen=True)
-class NameClash:
-    """Two names the databases cannot tell apart, or a name too long for them."""
-
-    message: str
-    span: ir.Span | None
-    code: str = "KD304"
-    hint: str | None = None
-
-
-def check_names(rel: Relational, reserved: Sequence[str] = ()) -> list[NameClash]:
-    """Names SQL cannot keep apart: SQLite and MySQL compare identifiers without case, and
-    PostgreSQL cuts them at 63 characters. ``reserved`` are further table or view names."""
-    found: list[NameClash] = []
-    seen: dict[str, Table] = {}
-    for name in reserved:
-        seen[name.lower()] = Table(name, "extra", (), ())
-    for t in rel.tables:
-        key = t.name.lower()
-        if len(t.name) > MAX_IDENTIFIER:
-            found.append(
-                NameClash(
-                    f"the SQL table name '{t.name}' is longer than {MAX_IDENTIFIER} characters",
-                    t.span,
-                    "KD201",
-                    "PostgreSQL cuts names at 63 characters; shorten the class or attribute name",
-                )
-            )
-        if key.startswith(META_PREFIX) and t.kind != "extra":
-            found.append(NameClash(f"the SQL table name '{t.name}' is reserved for kdsl's own tables", t.span))
-        elif key in seen:
-            found.append(
-                NameClash(
-                    f"the SQL table of {_describe(t)} clashes with {_describe(seen[key])}",
-                    t.span,
-                    hint="SQL compares names without case; rename one of them",
-                )
-            )
-        else:
-            seen[key] = t
-        cols: dict[str, str] = {}
-        for c in t.columns:
-            if len(c.name) > MAX_IDENTIFIER:
-                found.append(
-                    NameClash(
-                        f"the SQL column name '{c.name}' of table '{t.name}' is longer than {MAX_IDENTIFIER} characters",
-                        _attribute_span(rel, t, c) or t.span,
-                        "KD201",
-                        "PostgreSQL cuts names at 63 characters; shorten the class or attribute name",
-                    )
-                )
-            if c.name.lower() in cols:
-                first = cols[c.name.lower()]
-                what = (
-                    f"two attributes of {t.cls} both become the SQL column '{c.name}'"
-                    if first == c.name
-                    else f"the SQL columns '{first}' and '{c.name}' of table '{t.name}' differ only in case"
-                )
-                found.append(
-                    NameClash(
-                        what,
-                        _attribute_span(rel, t, c, nth=2 if first == c.name else 1) or t.span,
-                        hint="SQLite and MySQL compare names without case, and a reference drops its 'Name' suffix; rename one of the attributes",
-                    )
-                )
-            cols.setdefault(c.name.lower(), c.name)
-    return found
-
-
-def _describe(t: Table) -> str:
-    if t.kind == "class":
-        return f"class {t.cls} ('{t.name}')"
-    if t.kind == "link":
-        return f"{t.cls}.{t.attribute} ('{t.name}')"
-    if t.span is None and t.kind == "extra" and not t.columns:
-        return f"kdsl's own view '{t.name}'"
-    return f"the table '{t.name}'"
-
-
-def _attribute_span(rel: Relational, table: Table, column: Column, nth: int = 1) -> ir.Span | None:
-    """The span of the (``nth``) attribute that makes ``column``."""
-    if table.kind != "class" or table.cls is None:
-        return None
-    seen = 0
-    for a in rel.classes[table.cls].attributes:
-        if not a.many and column_name(table.cls, a) == column.name:
-            seen += 1
-            if seen == nth:
-                return a.span
-    return None
-
-
-@dataclass(frozen=True)
-class PoseNames:
-    """The classes and columns of NIST's pose convention (kitting.xsd element names)."""
-
-    solid: Slot  # SolidObject.PrimaryLocation
-    ref: Slot  # PhysicalLocation.RefObjectName
-    point: Slot  # PoseLocation.Point
-    x_axis: Slot
-    z_axis: Slot
-    xyz: tuple[Slot, Slot, Slot]  # Point.X, .Y, .Z
-    x_ijk: tuple[Slot, Slot, Slot]  # Vector.I, .J, .K
-    z_ijk: tuple[Slot, Slot, Slot]
-
-
-def pose_names(rel: Relational) -> PoseNames | None:
-    """Find NIST's pose convention in the model, or None when the model does not follow it.
-
-    An object's ``PrimaryLocation`` (a class-typed attribute) is a location whose
-    ``RefObjectName`` names the reference object; a location with ``Point``, ``XAxis`` and
-    ``ZAxis`` is a pose (Point: X, Y, Z; axes: I, J, K).
-    """
-
-    def declared(name: str, *, below: str | None = None) -> Slot | None:
-        for c in rel.class_order:
-            if below is not None and below not in rel.ancestors(c) and c not in rel.ancestors(below):
-                continue
-            for a in rel.classes[c].attributes:
-                if a.name == name and not a.many:
-                    return rel.slot(c, a)
-        return None
-
-    solid = declared("PrimaryLocation")
-    if solid is None or solid.target is None:
-        return None
-    location = solid.target
-    ref = declared("RefObjectName", below=location)
-    point, x_axis, z_axis = (declared(n, below=location) for n in ("Point", "XAxis", "ZAxis"))
-    if ref is None or ref.target is None or point is None or x_axis is None or z_axis is None:
-        return None
-    if point.target is None or x_axis.target is None or z_axis.target is None:
-        return None
-    if not (point.owner == x_axis.owner == z_axis.owner):
-        return None
-    xyz = tuple(rel.find_slot(point.target, n) for n in ("X", "Y", "Z"))
-    x_ijk = tuple(rel.find_slot(x_axis.target, n) for n in ("I", "J", "K"))
-    z_ijk = tuple(rel.find_slot(z_axis.target, n) for n in ("I", "J", "K"))
-    for group in (xyz, x_ijk, z_ijk):
-        if any(s is None or s.many or s.target is not None for s in group):
-            return None
-        if len({s.table for s in group}) != 1:  # type: ignore[union-attr]
-            return None
-    return PoseNames(solid, ref, point, x_axis, z_axis, xyz, x_ijk, z_ijk)  # type: ignore[arg-type]

@@ -10,7 +10,9 @@ from kdsl.diagnostics import Diagnostic, Diagnostics
 from kdsl.emit.base import Emitter, register
 from kdsl.emit.sql.dialects import DIALECTS, Dialect
 from kdsl.emit.sql.views import VIEW_NAMES, pose_view, schema_view, world_view
-from kdsl.lower.relational import Relational, check_names, lower, pose_names
+from kdsl.lower.pose_names import pose_names
+from kdsl.lower.relational import Relational, lower
+from kdsl.lower.sql_names import check_names
 from kdsl.lower.world_rows import World, world_rows
 
 

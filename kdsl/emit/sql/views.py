@@ -16,11 +16,11 @@ from kdsl.lower.relational import (
     SCHEMA_TABLE,
     WORLD_TABLE,
     Check,
-    PoseNames,
     Relational,
     Table,
     constraint_name,
 )
+from kdsl.lower.pose_names import PoseNames
 from kdsl.lower.world_rows import Row, World
 
 DIRECT_POSE, COMPOSED_POSE = "DirectPose", "ComposedPose"
