@@ -19,7 +19,7 @@ from yaml.nodes import MappingNode, Node, ScalarNode, SequenceNode
 from kdsl import ir
 from kdsl.diagnostics import Diagnostics, did_you_mean
 from kdsl.frontend.files import FileItems, display_path
-from kdsl.frontend.yaml_nodes import Field, YamlDoc, is_null
+from kdsl.frontend.yaml_nodes import Field, YamlDoc, is_empty
 from kdsl.frontend.yaml_world import WorldReader
 from kdsl.syntax.parser import parse_fragment
 from kdsl.syntax.transformer import ToIR
@@ -193,7 +193,7 @@ class _Reader:
             if isinstance(value, SequenceNode):
                 self._enum(name, value, None, span)
                 continue
-            if isinstance(value, ScalarNode) and not is_null(value):
+            if isinstance(value, ScalarNode) and not is_empty(value):
                 self._restriction(name, value, None, span)
                 continue
             fields = self.doc.fields(value, f"type '{name}'", ("is", "enum", "doc"), hint=_HINTS["type"])
@@ -257,7 +257,7 @@ class _Reader:
     def _attribute(self, name: str, f: Field) -> ir.Attribute | None:
         what = f"attribute '{name}'"
         spec, doc = f.value, None
-        if isinstance(spec, MappingNode) or is_null(spec):
+        if isinstance(spec, MappingNode) or is_empty(spec):
             fields = self.doc.fields(spec, what, ("type", "doc"), ("type",), owner=f.key)
             if not fields or "type" not in fields:
                 return None

@@ -24,7 +24,8 @@ from kdsl.syntax.transformer import MAX_EXPONENT
 
 _Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml when available: fast, same marks
 
-_NULLS = {"", "~", "null", "Null", "NULL"}
+_NULLS = {"", "~"}  # a missing value; 'null' is a name where a value or a name is expected
+_EMPTIES = _NULLS | {"null", "Null", "NULL"}  # where a list or mapping is expected
 _KIND_WORDS = {MappingNode: "a mapping", SequenceNode: "a list", ScalarNode: "a single value"}
 
 
@@ -36,6 +37,11 @@ def kind_word(node: Node) -> str:
 
 def is_null(node: Node) -> bool:
     return isinstance(node, ScalarNode) and not node.style and node.value in _NULLS
+
+
+def is_empty(node: Node) -> bool:
+    """Nothing, where a list or a mapping is expected: ``key:``, ``key: ~`` or ``key: null``."""
+    return isinstance(node, ScalarNode) and not node.style and node.value in _EMPTIES
 
 
 def is_quoted(node: Node) -> bool:
@@ -191,7 +197,7 @@ class YamlDoc:
     # ------------------------------------------------------------ reading nodes
     def mapping(self, node: Node, what: str, hint: str | None = None) -> list[Field] | None:
         """The entries of a mapping (nothing counts as an empty one), or None after a KD012."""
-        if is_null(node):
+        if is_empty(node):
             return []
         if not isinstance(node, MappingNode):
             self.wrong_kind(node, "a mapping (key: value lines)", what, hint)
@@ -206,7 +212,7 @@ class YamlDoc:
 
     def sequence(self, node: Node, what: str, hint: str | None = None) -> list[Node] | None:
         """The items of a list (nothing counts as an empty one), or None after a KD012."""
-        if is_null(node):
+        if is_empty(node):
             return []
         if not isinstance(node, SequenceNode):
             self.wrong_kind(node, "a list", what, hint or "write one '- item' per line, or [a, b]")
@@ -215,7 +221,7 @@ class YamlDoc:
 
     def items(self, node: Node, what: str) -> list[Node] | None:
         """A list, or a single value standing for a list of one."""
-        if isinstance(node, ScalarNode) and not is_null(node):
+        if isinstance(node, ScalarNode) and not is_empty(node):
             return [node]
         return self.sequence(node, what)
 
