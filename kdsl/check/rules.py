@@ -17,13 +17,6 @@ from kdsl.check.usage import check_unused
 from kdsl.check.worlds import check_worlds
 
 
-def check_robot_commands(ctx: Context) -> None:
-    """Robot commands against NIST's CRCL schema (KD4xx): kdsl/check/crcl.py."""
-    from kdsl.check.crcl import check_robot_commands as crcl
-
-    crcl(ctx.model, ctx.diags)
-
-
 Rule = Callable[[Context], None]
 
 RULES: list[Rule] = [
@@ -36,5 +29,6 @@ RULES: list[Rule] = [
     check_usecases,
     check_settings,
     check_unused,
-    check_robot_commands,
 ]
+# Robot commands (KD4xx) are checked by the CRCL target's check (kdsl/emit/crcl.py, with
+# kdsl/check/crcl.py), which the build runs once these rules found no error.
