@@ -20,6 +20,7 @@ The loader runs the very scripts ``kdsl build`` writes (``sql/<dialect>/schema.s
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Iterable
 
 import sqlalchemy as sa
 from sqlalchemy.engine import Connection
@@ -105,7 +106,12 @@ def load_world(
     return LoadResult(db.shown, d.name, scenario, created, w.objects, len(w.rows))
 
 
-def _in_one_transaction(conn, db, rel, schema, world, drop, paths) -> None:  # type: ignore[no-untyped-def]
+Paths = tuple[str, str]  # the schema script and the world script, for messages
+
+
+def _in_one_transaction(
+    conn: Connection, db: Database, rel: Relational, schema: list[Statement], world: list[Statement], drop: bool, paths: Paths
+) -> None:
     with conn.begin():
         if drop:
             _drop(conn, db, rel)
@@ -114,7 +120,9 @@ def _in_one_transaction(conn, db, rel, schema, world, drop, paths) -> None:  # t
         _verify(conn, db, rel, paths[1])
 
 
-def _in_steps(conn, db, rel, schema, world, drop, paths) -> None:  # type: ignore[no-untyped-def]
+def _in_steps(
+    conn: Connection, db: Database, rel: Relational, schema: list[Statement], world: list[Statement], drop: bool, paths: Paths
+) -> None:
     """MySQL: DDL commits, so the schema is its own step, undone by hand if anything fails."""
     if drop:
         _drop(conn, db, rel)
@@ -214,7 +222,7 @@ def _inspect(conn: Connection, rel: Relational, want: str) -> _State:
     return _State("empty")
 
 
-def _unique(names) -> list[str]:  # type: ignore[no-untyped-def]
+def _unique(names: Iterable[str]) -> list[str]:
     seen: set[str] = set()
     out = []
     for n in names:
