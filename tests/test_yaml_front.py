@@ -255,6 +255,13 @@ def test_deeply_nested_instances_are_refused(tmp_path: Path) -> None:
     assert [d.code for d in load_model(tmp_path).diagnostics] == ["KD009"]
 
 
+def test_deeply_nested_formulas_are_refused(tmp_path: Path) -> None:
+    formula = "not " * 300 + "a(b)"
+    (tmp_path / "model.yaml").write_text(f"relations:\n  R:\n    formula: {formula}\n", encoding="utf-8")
+    diags = load_model(tmp_path).diagnostics.sorted()
+    assert [(d.code, d.span.line) for d in diags] == [("KD009", 3)]
+
+
 def test_several_problems_are_reported_in_one_run(tmp_path: Path) -> None:
     (tmp_path / "model.yaml").write_text(
         "clases: {}\nclasses:\n  Robot: {abstract: maybe}\nactions:\n  go:\n    requires: ['p(a,']\n", encoding="utf-8"

@@ -59,8 +59,13 @@ class _KdslIndenter(Indenter):
     DEDENT_type = "_DEDENT"
     tab_len = 8
 
+    def handle_NL(self, token: Token) -> Iterator[Token]:
+        self.last_nl = token  # where a DedentError happens: the line this token ends on
+        yield from super().handle_NL(token)
+
     def _process(self, stream: Iterator[Token]) -> Iterator[Token]:
         self.open_parens: list[Token] = []  # the unclosed brackets, for "'(' is not closed"
+        self.last_nl: Token | None = None
         for tok in super()._process(stream):
             depth = self.paren_level + len(self.indent_level)
             if depth > MAX_DEPTH:
@@ -131,8 +136,7 @@ def parse_text(text: str, file: str) -> tuple[Tree | None, Diagnostic | None]:
     except DepthError as e:
         return None, _depth_error(token_span(e.token, file))
     except (DedentError, UnexpectedInput) as e:
-        postlex = parser.options.postlex
-        return None, syntax_error(e, text, source, file, parser, list(getattr(postlex, "open_parens", [])))
+        return None, syntax_error(e, text, source, file, parser, parser.options.postlex)
     deep = too_deep(tree, file)
     if deep is not None:
         return None, deep
@@ -294,6 +298,9 @@ def parse_fragment(
         pos = getattr(e, "pos_in_stream", 0) or 0
         return None, Diagnostic("KD002", str(e).splitlines()[0], _fragment_span(file, locate, pos, pos + 1))
     _move_positions(tree, locate)
+    deep = too_deep(tree, file)  # as for whole files: later stages recurse over the tree
+    if deep is not None:
+        return None, deep
     return tree, None
 
 
