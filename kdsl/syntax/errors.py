@@ -285,11 +285,16 @@ _TABS_HINT = "this file indents with both tabs and spaces, and a tab counts as 8
 # ------------------------------------------------------------------ the translation
 
 
-def syntax_error(e: Exception, text: str, source: str, file: str, parser: Lark, open_parens: list[Token]) -> Diagnostic:
-    """Translate a lark (or indenter) exception raised on ``source`` into a diagnostic."""
+def syntax_error(e: Exception, text: str, source: str, file: str, parser: Lark, indenter: object) -> Diagnostic:
+    """Translate a lark (or indenter) exception raised on ``source`` into a diagnostic.
+
+    ``indenter`` is the parser's post-lexer, in the state the error left it: its open
+    brackets and its last line break say where a layout error is.
+    """
     lines = _lines(source)
+    open_parens = list(getattr(indenter, "open_parens", None) or [])
     if isinstance(e, DedentError):
-        return _dedent(lines, file)
+        return _dedent(lines, file, getattr(indenter, "last_nl", None), list(getattr(indenter, "open_levels", [0])))
     if isinstance(e, UnexpectedCharacters):
         return _bad_character(e, source, lines, file)
     if isinstance(e, UnexpectedToken):
@@ -300,30 +305,23 @@ def syntax_error(e: Exception, text: str, source: str, file: str, parser: Lark, 
     return Diagnostic("KD002", str(e).splitlines()[0], Span(file=file, line=line, column=getattr(e, "column", 1) or 1))
 
 
-def _dedent(lines: list[str], file: str) -> Diagnostic:
-    levels = [0]
-    for no, raw in enumerate(lines, start=1):
-        if not _is_code(raw):
-            continue
-        indent = _indent_of(raw)
-        if indent > levels[-1]:
-            levels.append(indent)
-            continue
-        while indent < levels[-1]:
-            levels.pop()
-        if indent != levels[-1]:
-            columns = [str(lv + 1) for lv in levels]
-            shown = columns[0] if len(columns) == 1 else ", ".join(columns[:-1]) + " or " + columns[-1]
-            hint = f"indent it to column {shown}, where the enclosing blocks start"
-            if _mixes_tabs(lines):
-                hint = _TABS_HINT
-            return Diagnostic(
-                "KD004",
-                f"this line's indentation ({indent}) matches no enclosing block",
-                _first_char_span(file, lines, no),
-                hint=hint,
-            )
-    return Diagnostic("KD004", "the indentation matches no enclosing block", Span(file=file, line=1, column=1))
+def _dedent(lines: list[str], file: str, nl: Token | None, levels: list[int]) -> Diagnostic:
+    """A line dedented to a column no enclosing block starts at (the line ``nl`` ends on)."""
+    if nl is None or nl.end_line is None:
+        return Diagnostic("KD004", "the indentation matches no enclosing block", Span(file=file, line=1, column=1))
+    no = nl.end_line
+    indent = _indent_of(str(nl).rsplit("\n", 1)[-1] + "x")
+    columns = [str(lv + 1) for lv in levels or [0]]
+    shown = columns[0] if len(columns) == 1 else ", ".join(columns[:-1]) + " or " + columns[-1]
+    hint = f"indent it to column {shown}, where the enclosing blocks start"
+    if _mixes_tabs(lines):
+        hint = _TABS_HINT
+    return Diagnostic(
+        "KD004",
+        f"this line's indentation ({indent}) matches no enclosing block",
+        _first_char_span(file, lines, no),
+        hint=hint,
+    )
 
 
 def _bad_character(e: UnexpectedCharacters, source: str, lines: list[str], file: str) -> Diagnostic:

@@ -60,7 +60,8 @@ class _KdslIndenter(Indenter):
     tab_len = 8
 
     def handle_NL(self, token: Token) -> Iterator[Token]:
-        self.last_nl = token  # where a DedentError happens: the line this token ends on
+        self.last_nl = token  # where a DedentError happens: the line this token ends on,
+        self.open_levels = list(self.indent_level)  # and the indentations it could have had
         yield from super().handle_NL(token)
 
     def _process(self, stream: Iterator[Token]) -> Iterator[Token]:
