@@ -101,7 +101,7 @@ def _check_arity(model: ir.Model, diags: Diagnostics) -> None:
                     f"the {what} '{owner.name}' has {len(owner.params)} parameters; in the SOAP ontology a "
                     f"{what} has at most two, a reference and a target parameter",
                     owner.params[MAX_ARGS].span or owner.span,
-                    hint="split it into two-parameter predicates, or add an object that groups the others",
+                    hint=f"split it into {what}s of two parameters, or add a class whose objects group the others",
                 )
 
 
@@ -111,7 +111,7 @@ def _check_relations(model: ir.Model, diags: Diagnostics) -> None:
         if len(r.params) != 2:
             diags.error(
                 "KD201",
-                f"the relation '{r.name}' has {len(r.params)} parameters; an OWL state relation relates two objects",
+                f"the relation '{r.name}' has {_count(len(r.params))}; an OWL state relation relates two objects",
                 r.span,
             )
             continue
@@ -130,6 +130,10 @@ def _check_relations(model: ir.Model, diags: Diagnostics) -> None:
                     if swapped and atom.name in names
                     else None,
                 )
+
+
+def _count(n: int) -> str:
+    return "one parameter" if n == 1 else f"{n} parameters"
 
 
 def _atoms(f: ir.Formula) -> Iterator[ir.Atom]:
@@ -168,6 +172,7 @@ class _Claims:
         self.diags = diags
         self.case_blind = case_blind
         self.taken: dict[str, tuple[str, ir.Span | None]] = {}
+        self.reported: set[ir.Span | None] = set()  # one collision per model element is enough
 
     def claim(self, iri: str, what: str, span: ir.Span | None) -> None:
         key = iri.lower() if self.case_blind else iri
@@ -175,14 +180,17 @@ class _Claims:
             self.taken[key] = (what, span)
             return
         other, other_span = self.taken[key]
-        if other == what:  # a second definition of the same thing: the semantic rules report it
-            return
+        if other == what or (span is not None and span in self.reported):
+            return  # a second definition of the same thing (the semantic rules report it), or said already
+        self.reported.add(span)
         shown = iri.rsplit("#", 1)[-1]
         self.diags.error(
             "KD304",
             f"the {what} and the {other} would both be '{shown}' in the OWL output",
             span,
-            hint=f"rename one of them; the {other} is at {other_span}" if other_span else "rename it",
+            hint=f"rename one of them; the {other} is at {other_span}"
+            if other_span
+            else f"the {other} is part of every OWL output of kdsl; rename the {what.split(' ')[0]}",
         )
 
 
@@ -216,8 +224,8 @@ def _check_collisions(model: ir.Model, diags: Diagnostics) -> None:
     files = _Claims(diags, case_blind=True)  # file systems that ignore case would merge them
     stem = model_stem(model)
     onto = model.ontology
-    files.claim(f"{stem}.owl", f"ontology '{onto.name if onto else stem}' (file {stem}.owl)", onto.span if onto else None)
     files.claim(f"{SOAP_FILE}.owl", "SOAP ontology (file soap.owl)", None)
+    files.claim(f"{stem}.owl", f"ontology '{onto.name if onto else stem}' (file {stem}.owl)", onto.span if onto else None)
     for s in model.scenarios:
         for part in ("init", "goal"):
             files.claim(f"{s.name}-{part}.owl", f"scenario '{s.name}' (file {s.name}-{part}.owl)", s.span)

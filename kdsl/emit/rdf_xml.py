@@ -47,6 +47,8 @@ class Vocabulary:
         self.prefixes = prefixes
         # longest namespace first, so nested namespaces pick the most specific prefix
         self._by_length = sorted(prefixes, key=lambda p: -len(p.iri))
+        self._refs: dict[str, str] = {}  # memo: the same IRIs are written thousands of times
+        self._qnames: dict[str, str] = {}
 
     def _split(self, iri: str) -> tuple[Prefix, str] | None:
         for p in self._by_length:
@@ -56,18 +58,21 @@ class Vocabulary:
 
     def ref(self, iri: str) -> str:
         """Attribute text of an IRI: escaped, its namespace written as an entity."""
-        split = self._split(iri)
-        if split is None:
-            return escape_attr(iri)
-        prefix, local = split
-        return f"&{prefix.name};{escape_attr(local)}"
+        text = self._refs.get(iri)
+        if text is None:
+            split = self._split(iri)
+            text = escape_attr(iri) if split is None else f"&{split[0].name};{escape_attr(split[1])}"
+            self._refs[iri] = text
+        return text
 
     def qname(self, iri: str) -> str:
-        split = self._split(iri)
-        if split is None:
-            raise ValueError(f"no prefix for property {iri}")
-        prefix, local = split
-        return f"{prefix.name}:{local}"
+        text = self._qnames.get(iri)
+        if text is None:
+            split = self._split(iri)
+            if split is None:
+                raise ValueError(f"no prefix for property {iri}")
+            text = self._qnames[iri] = f"{split[0].name}:{split[1]}"
+        return text
 
     # ---------------------------------------------------------------- element builders
 

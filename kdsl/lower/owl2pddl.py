@@ -127,13 +127,13 @@ class Reader:
         for onto in self.soap.imported_ontologies:
             for c in onto.classes():
                 if self._order is not None and self._order[c]:
-                    parents = [p for p in c.is_a if isinstance(p, owlready2.ThingClass) and p is not owlready2.Thing]
+                    parents = [p for p in dict.fromkeys(c.is_a) if isinstance(p, owlready2.ThingClass) and p is not owlready2.Thing]
                     parent = parents[0].name if parents else None
                     found.append((self.position(c), ir.Class(name=c.name, parent=parent)))
         return tuple(c for _, c in sorted(found, key=lambda pc: (pc[0], pc[1].name)))
 
     def param(self, ind) -> ir.Param:
-        types = [c for c in ind.is_a if isinstance(c, owlready2.ThingClass) and c.iri != self.s + "PDDL_Parameter"]
+        types = [c for c in dict.fromkeys(ind.is_a) if isinstance(c, owlready2.ThingClass) and c.iri != self.s + "PDDL_Parameter"]
         if len(types) != 1:
             raise OwlReadError(f"parameter {self.label(ind)} has {len(types)} types, not one")
         return ir.Param(name=str(self.one(ind, "hasParameter_Name")), type=types[0].name)

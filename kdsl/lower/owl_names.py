@@ -112,8 +112,13 @@ def datatype_name(type_name: str) -> str:
 
 
 def predicate_class(name: str) -> str:
-    """NIST's class of a predicate: ``part-location-robot`` → ``Part-Location-Robot``."""
-    return "-".join(part[:1].upper() + part[1:] for part in name.split("-"))
+    """NIST's class of a predicate: ``part-location-robot`` → ``Part-Location-Robot``.
+
+    A name that is capitalised already (``On-Table``) gets ``-Predicate`` appended, so that the
+    class and the predicate's declaration individual (``On-Table``) keep different IRIs.
+    """
+    cls = "-".join(part[:1].upper() + part[1:] for part in name.split("-"))
+    return cls if cls != name else f"{cls}-Predicate"
 
 
 # The per-axis RCC8 relations and the cardinal directions (paper §4.2.2) as the language
@@ -201,6 +206,7 @@ class ClassIndex:
         self.types: dict[str, ir.SimpleType] = {}
         for t in model.types:
             self.types.setdefault(t.name, t)
+        self._found: dict[tuple[str, str], Property | None] = {}
         self.children: dict[str, list[str]] = {}
         for c in self.classes.values():
             if c.parent in self.classes and c.parent != c.name:
@@ -223,6 +229,12 @@ class ClassIndex:
 
     def find_attribute(self, cls: str, attribute: str) -> Property | None:
         """The attribute ``attribute`` of ``cls`` or of its nearest ancestor that declares it."""
+        key = (cls, attribute)
+        if key not in self._found:
+            self._found[key] = self._find_attribute(cls, attribute)
+        return self._found[key]
+
+    def _find_attribute(self, cls: str, attribute: str) -> Property | None:
         for owner in self.ancestors(cls):
             for a in self.classes[owner].attributes:
                 if a.name == attribute:

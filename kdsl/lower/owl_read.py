@@ -10,12 +10,12 @@ first on owlready2's ``onto_path``, where it looks for an import by the last seg
 
 from __future__ import annotations
 
+import contextlib
 import io
 import re
 import shutil
 import subprocess
 import tempfile
-from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterator
@@ -83,14 +83,15 @@ def load_texts(files: dict[str, str]) -> Loaded:
     for path in import_order(files):
         text = files[path]
         try:
-            onto = world.get_ontology(ontology_iri(text)).load(fileobj=io.BytesIO(text.encode("utf-8")))
+            with contextlib.redirect_stderr(io.StringIO()):  # owlready2 prints parse errors itself
+                onto = world.get_ontology(ontology_iri(text)).load(fileobj=io.BytesIO(text.encode("utf-8")))
         except Exception as e:  # owlready2 raises many kinds; each means "does not load"
-            raise OwlLoadError(path, f"{type(e).__name__}: {e}") from e
+            raise OwlLoadError(path, _reason(e)) from e
         loaded[path] = onto
     return Loaded(world, loaded)
 
 
-@contextmanager
+@contextlib.contextmanager
 def _onto_path(folder: Path) -> Iterator[None]:
     owlready2.onto_path.insert(0, str(folder))
     try:
@@ -100,17 +101,35 @@ def _onto_path(folder: Path) -> Iterator[None]:
 
 
 def load_folder(folder: Path, names: list[str] | None = None) -> Loaded:
-    """Load the ``*.owl`` files of ``folder`` (or just ``names``) from disk, imports from the same folder."""
+    """Load the ``*.owl`` files of ``folder`` (or just ``names``) from disk, imports from the same folder.
+
+    Each file is loaded by the IRI it declares, which owlready2 resolves through ``onto_path``;
+    loading it by its file IRI would give a second copy of it when another file imports it.
+    """
     world = owlready2.World()
     loaded: dict[str, owlready2.Ontology] = {}
     paths = [folder / n for n in names] if names else sorted(folder.glob("*.owl"))
     with _onto_path(folder):
         for p in paths:
             try:
-                loaded[p.name] = world.get_ontology(p.resolve().as_uri()).load(only_local=True)
+                iri = ontology_iri(p.read_text(encoding="utf-8"))
+                if iri is None or iri.rsplit("/", 1)[-1] != p.name:
+                    raise OwlLoadError(p.name, f"declares the ontology {iri}, which owlready2 would not find as {p.name}")
+                loaded[p.name] = world.get_ontology(iri).load(only_local=True)
+            except OwlLoadError:
+                raise
             except Exception as e:
-                raise OwlLoadError(p.name, f"{type(e).__name__}: {e}") from e
+                raise OwlLoadError(p.name, _reason(e)) from e
     return Loaded(world, loaded)
+
+
+def _reason(e: Exception) -> str:
+    """The innermost message of an owlready2 error (its args nest tuples)."""
+    arg: object = e
+    while isinstance(arg, (Exception, tuple)) and getattr(arg, "args", arg):
+        parts = arg.args if isinstance(arg, Exception) else arg
+        arg = parts[-1]
+    return str(arg) if str(arg) else type(e).__name__
 
 
 # ------------------------------------------------------------------ HermiT
