@@ -119,9 +119,6 @@ class Symbols:
         found = self.attributes(cls).get(name)
         return found[0] if found else None
 
-    def subclasses(self, name: str) -> list[str]:
-        return [c for c in self.classes if self.classes[c].parent == name]
-
     # ------------------------------------------------------------ signatures
     def signature_kind(self, name: str) -> str | None:
         if name in self.predicates:

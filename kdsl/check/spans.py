@@ -73,10 +73,9 @@ class Locator:
         found = self.names(span, [name], after=after, line=line)
         return found[0]
 
-    def names(self, span: Span | None, names: list[str], *, after: Span | None = None, line: bool = False, skip: int = 0) -> list[Span | None]:
+    def names(self, span: Span | None, names: list[str], *, after: Span | None = None, line: bool = False) -> list[Span | None]:
         """Spans of ``names`` found one after the other (the second occurrence of a repeated
-        argument is found for the second argument); a name not found gets ``span``.
-        ``skip`` tokens are passed over first (the predicate name before its arguments)."""
+        argument is found for the second argument); a name not found gets ``span``."""
         if span is None:
             return [None] * len(names)
         start, stop = self._region(span, line)
@@ -84,8 +83,6 @@ class Locator:
             start = max(start, (after.end_line, after.end_column))
         out: list[Span | None] = []
         stream = self._stream(span.file, start, stop)
-        for _ in range(skip):
-            next(stream, None)
         for wanted in names:
             for ln, col, text in stream:
                 if text == wanted:
