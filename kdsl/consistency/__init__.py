@@ -15,8 +15,10 @@ import difflib
 import json
 from pathlib import Path
 
+from kdsl import __version__
 from kdsl.build import MANIFEST, BuildResult, default_out, existing_files, manifest_text
 from kdsl.diagnostics import Diagnostics
+from kdsl.emit.base import finish
 from kdsl.frontend.files import display_path
 from kdsl.ir import Span
 
@@ -27,8 +29,9 @@ def check_all(result: BuildResult, model_dir: Path, out: Path | None = None, rea
     """Everything ``kdsl check`` adds to the semantic rules; findings go to result.diagnostics."""
     from kdsl.consistency.artifacts import check_artifacts
 
-    check_artifacts(result, result.diagnostics, reason=reason)
-    check_in_sync(result, out or default_out(model_dir), result.diagnostics)
+    out = out or default_out(model_dir)
+    check_artifacts(result, result.diagnostics, reason=reason, out=out)
+    check_in_sync(result, out, result.diagnostics)
 
 
 def check_in_sync(result: BuildResult, out: Path, diags: Diagnostics) -> list[str]:
@@ -76,25 +79,47 @@ def check_in_sync(result: BuildResult, out: Path, diags: Diagnostics) -> list[st
 
 
 def _check_manifest(result: BuildResult, out: Path, on_disk: dict[str, bytes], diags: Diagnostics) -> None:
-    """The manifest's output hashes must describe the files beside it (catches hand edits)."""
+    """The manifest must be the one kdsl writes for these outputs (catches hand edits).
+
+    Its output hashes and target names must equal the fresh build's; its kdsl version and
+    model file hashes are informative (a comment-only change alters a model hash and no
+    output), so they are taken as recorded — but the file must still be exactly what kdsl
+    writes with them, so an edit anywhere in it shows.
+    """
+    path = display_path(out / MANIFEST)
     raw = on_disk.get(MANIFEST)
     if raw is None:
-        diags.error("KD302", f"{display_path(out / MANIFEST)} is missing", hint="run 'kdsl build'")
+        diags.error("KD302", f"{path} is missing", hint="run 'kdsl build'")
         return
+    text = raw.decode("utf-8", errors="replace")
     try:
-        recorded = json.loads(raw)["outputs"]
-    except (ValueError, KeyError, TypeError):
-        diags.error("KD302", f"{display_path(out / MANIFEST)} is not a kdsl manifest", hint="run 'kdsl build'")
+        recorded = json.loads(text)
+    except ValueError as e:
+        diags.error("KD302", f"{path} is not JSON: {e}", Span(file=path, line=getattr(e, "lineno", 1), column=getattr(e, "colno", 1)), hint="run 'kdsl build'")
         return
-    fresh = json.loads(manifest_text(result, out.parent))["outputs"]
-    if recorded != fresh:
-        changed = sorted(k for k in set(recorded) | set(fresh) if recorded.get(k) != fresh.get(k))
+    if not isinstance(recorded, dict) or set(recorded) != {"kdsl_version", "model_files", "outputs"}:
+        diags.error("KD302", f"{path} is not a kdsl manifest", Span(file=path, line=1, column=1), hint="run 'kdsl build'")
+        return
+    fresh = json.loads(manifest_text(result, out.parent))
+    version = recorded["kdsl_version"]
+    hint = "run 'kdsl build'" + (f" (the manifest was written by kdsl {version}, this is kdsl {__version__})" if version != __version__ else "")
+    if recorded["outputs"] != fresh["outputs"]:
+        old, new = recorded["outputs"], fresh["outputs"]
+        changed = sorted(k for k in set(old) | set(new) if old.get(k) != new.get(k)) if isinstance(old, dict) else ["outputs"]
         diags.error(
             "KD302",
-            f"{display_path(out / MANIFEST)} does not match the outputs ({', '.join(changed[:5])}"
-            + (", ..." if len(changed) > 5 else "")
-            + ")",
-            hint="run 'kdsl build'",
+            f"{path} does not match the outputs ({', '.join(changed[:5])}" + (", ..." if len(changed) > 5 else "") + ")",
+            Span(file=path, line=1, column=1),
+            hint=hint,
+        )
+        return
+    expected = finish(json.dumps({**fresh, "kdsl_version": version, "model_files": recorded["model_files"]}, indent=2, sort_keys=True))
+    if text != expected:  # the layout build.manifest_text writes
+        diags.error(
+            "KD302",
+            f"{path} is not as kdsl writes it:\n{short_diff(text, expected, path)}",
+            Span(file=path, line=first_difference(text, expected), column=1),
+            hint=hint,
         )
 
 
