@@ -190,7 +190,9 @@ class SourceCache:
             self._texts[name] = text
         if "\x00" in text:  # a binary file: no line of it is worth showing
             text = ""
-        lines = self._lines[name] = text.splitlines()
+        # lines end at '\n' only, as the parser counts them (splitlines would also split at
+        # form feeds and U+2028 and shift every later line)
+        lines = self._lines[name] = [ln[:-1] if ln.endswith("\r") else ln for ln in text.split("\n")] if text else []
         return lines
 
     def line(self, name: str, lineno: int) -> str | None:
