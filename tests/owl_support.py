@@ -15,7 +15,7 @@ from owlready2.base import rdf_first, rdf_nil, rdf_rest
 
 from kdsl import ir
 from kdsl.build import BuildResult, compile_model
-from tests.conftest import KITTING, ROOT
+from tests.conftest import ROOT
 
 CELL = ROOT / "tests" / "data" / "owl" / "cell"
 OWL_NS = "http://www.w3.org/2002/07/owl#"

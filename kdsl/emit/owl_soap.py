@@ -29,7 +29,6 @@ from kdsl.lower.owl_names import (
     AXES,
     BUILTIN_RELATIONS,
     KDSL,
-    OWL,
     RCC8,
     XSD,
     ClassIndex,

@@ -18,13 +18,13 @@ import owlready2
 
 from kdsl import ir
 from kdsl.emit.owl_soap_vocab import ARITHMETIC, COMPARISONS, OPERATIONS
-from kdsl.lower.owl_names import KDSL, RDFS
+from kdsl.lower.owl_names import KDSL, RDFS, SOAP_FILE as SOAP_STEM
 from kdsl.lower.owl_read import Loaded
 
 _COMPARISON = {v: k for k, v in COMPARISONS.items()}
 _OPERATION = {v: k for k, v in OPERATIONS.items()}
 _ARITHMETIC = {v: k for k, v in ARITHMETIC.items()}
-SOAP_FILE = "soap.owl"
+SOAP_FILE = f"{SOAP_STEM}.owl"
 
 
 class OwlReadError(Exception):
