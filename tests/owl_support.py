@@ -70,7 +70,7 @@ def negatives(world: owlready2.World) -> set[tuple[str, str, str]]:
     """(source, property, target) IRIs of every owl:NegativePropertyAssertion."""
     query = """SELECT ?s ?p ?o { ?x a owl:NegativePropertyAssertion ; owl:sourceIndividual ?s ;
                owl:assertionProperty ?p ; owl:targetIndividual ?o }"""
-    return {(s.iri, p.iri, o.iri) for s, p, o in world.sparql(query)}
+    return {(s.iri, p.iri, o.iri) for s, p, o in world.sparql(query, error_on_undefined_entities=False)}
 
 
 def rdf_list(world: owlready2.World, node: int) -> list[str]:

@@ -95,3 +95,30 @@ def test_differences_are_reported_at_the_model_source(update_golden):
         assert {d.code for d in diags} == ({"KD303"} if name == "not loadable" else {"KD301"}), name
         rendered.append(f"== {name}\n" + "\n".join(render(d, result.sources) for d in diags))
     golden(ROOT / "tests" / "data" / "owl" / "mismatches.txt", "\n".join(rendered) + "\n", update_golden)
+
+
+def test_edited_files_give_diagnostics_never_a_traceback():
+    """Delete, duplicate or swap lines of the test cell's OWL files at random (fixed seed)."""
+    import random
+
+    result = build(CELL)
+    rng = random.Random(20130724)
+    paths = sorted(p for p in result.files if p.startswith("owl/"))
+    seen = set()
+    for _ in range(40):
+        files = dict(result.files)
+        path = rng.choice(paths)
+        lines = files[path].split("\n")
+        k, j = rng.randrange(len(lines)), rng.randrange(len(lines))
+        edit = rng.choice(("delete", "duplicate", "swap"))
+        if edit == "delete":
+            del lines[k]
+        elif edit == "duplicate":
+            lines.insert(k, lines[k])
+        else:
+            lines[k], lines[j] = lines[j], lines[k]
+        files[path] = "\n".join(lines)
+        codes = {d.code for d in check_owl_pddl(files, result.model)}
+        assert codes <= {"KD301", "KD303"}, (path, edit, k)
+        seen |= codes
+    assert seen == {"KD301", "KD303"}

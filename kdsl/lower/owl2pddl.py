@@ -43,7 +43,7 @@ class Reader:
         self._negatives: dict[tuple[int, int], list] = {}
         query = """SELECT ?s ?p ?o { ?x a owl:NegativePropertyAssertion ; owl:sourceIndividual ?s ;
                    owl:assertionProperty ?p ; owl:targetIndividual ?o }"""
-        for source, prop, target in world.sparql(query):
+        for source, prop, target in world.sparql(query, error_on_undefined_entities=False):
             self._negatives.setdefault((source.storid, prop.storid), []).append(target)
 
     # ---------------------------------------------------------------- access

@@ -39,7 +39,9 @@ def check_owl_pddl(result_files: dict[str, str], model: ir.Model) -> list[Diagno
         return [Diagnostic("KD303", f"{e.path} does not load in owlready2: {e.message}", where,
                            hint="rebuild with 'kdsl build'; if it persists, this is a kdsl bug")]  # fmt: skip
     except OwlReadError as e:
-        return [Diagnostic("KD303", f"the OWL files do not hold a planning model: {e}", where)]
+        return [Diagnostic("KD303", f"the OWL files do not hold a planning model: {e}", where, hint=STALE)]
+    except Exception as e:  # an edited file owlready2 loads but kdsl's reader cannot make sense of
+        return [Diagnostic("KD303", f"the OWL files do not hold a planning model ({type(e).__name__}: {e})", where, hint=STALE)]
     found = compare(model, rebuilt)
     diags = [d for _, d in found]
     explained = {path for path, _ in found}
