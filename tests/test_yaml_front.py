@@ -183,6 +183,15 @@ def test_spans_point_into_the_yaml_file() -> None:
     at(model.settings[-1], "origin:")
 
 
+def test_lines_are_counted_at_newlines_only(tmp_path: Path) -> None:
+    """PyYAML also breaks lines at U+2028; spans count as the caret renderer does."""
+    (tmp_path / "model.yaml").write_text('classes:\n  A: {doc: "x\u2028y"}\n  B: {is: A, abstrct: true}\n', encoding="utf-8")
+    loaded = load_model(tmp_path)
+    (d,) = loaded.diagnostics
+    assert (d.code, d.span.line, d.span.column) == ("KD012", 3, 14)
+    assert loaded.sources.line(d.span.file, 3).startswith("  B:")
+
+
 def test_every_span_of_the_kitting_twin_points_at_its_own_text() -> None:
     """For each node that names something, the YAML text at its span starts with that name."""
     loaded = load_model(KITTING_YAML)

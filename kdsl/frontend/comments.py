@@ -7,6 +7,8 @@ source line and for the comment at the end of it. Each comment is handed out onc
 
 from __future__ import annotations
 
+import bisect
+
 import yaml
 
 
@@ -113,17 +115,22 @@ def _dsl_comment_start(line: str) -> int | None:
 def _yaml_comments(text: str) -> Comments:
     """YAML comments, found after the last token of each line (so '#' in a text is no comment)."""
     lines = text.split("\n")
+    starts = [0] + [i + 1 for i, ch in enumerate(text) if ch == "\n"]
+
+    def position(index: int) -> tuple[int, int]:  # lines end at '\n' only, as in the spans
+        row = bisect.bisect_right(starts, index) - 1
+        return row + 1, index - starts[row]
+
     last_end: dict[int, int] = {}
     covered: set[int] = set()
     try:
         loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
         for tok in yaml.scan(text, Loader=loader):
-            s, e = tok.start_mark, tok.end_mark
-            if type(tok).__name__ in ("StreamStartToken", "StreamEndToken"):
+            if isinstance(tok, (yaml.StreamStartToken, yaml.StreamEndToken)):
                 continue
-            for no in range(s.line + 1, e.line + 2):
-                covered.add(no)
-            last_end[e.line + 1] = max(last_end.get(e.line + 1, 0), e.column)
+            (first, _), (last, end_col) = position(tok.start_mark.index), position(tok.end_mark.index)
+            covered.update(range(first, last + 1))
+            last_end[last] = max(last_end.get(last, 0), end_col)
     except yaml.YAMLError:
         return Comments({}, {}, set())
     full: dict[int, str] = {}

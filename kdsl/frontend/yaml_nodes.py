@@ -9,6 +9,7 @@ expects), each at the node it concerns, and reading goes on to report the others
 
 from __future__ import annotations
 
+import bisect
 import re
 from dataclasses import dataclass
 from decimal import Decimal, InvalidOperation
@@ -67,6 +68,7 @@ class YamlDoc:
         self.file = file
         self.text = text
         self.diags = diags
+        self._starts = [0] + [i + 1 for i, ch in enumerate(text) if ch == "\n"]
 
     # ------------------------------------------------------------ composing
     def compose(self) -> Node | None:
@@ -109,7 +111,7 @@ class YamlDoc:
     def _mark_span(self, mark) -> ir.Span:
         """The position of a YAML error; past the end of the text, the end of its last line."""
         lines = self.text.split("\n")
-        line, col = mark.line + 1, mark.column + 1
+        line, col = self.position(mark)
         while line > 1 and (line > len(lines) or not lines[line - 1].strip()):
             line -= 1
             col = len(lines[line - 1].rstrip()) + 1 if line <= len(lines) else 1
@@ -121,8 +123,19 @@ class YamlDoc:
         return line, index - (before.rfind("\n") + 1) + 1
 
     # ------------------------------------------------------------ spans
+    def position(self, mark) -> tuple[int, int]:
+        """Line and column (from 1) of a mark, counting lines at '\n' only, as the diagnostics do.
+
+        PyYAML also breaks lines at U+0085, U+2028 and U+2029; the mark's character index is
+        exact, so the position is computed from it.
+        """
+        index = min(mark.index, len(self.text))
+        row = bisect.bisect_right(self._starts, index) - 1
+        return row + 1, index - self._starts[row] + 1
+
     def _marks_span(self, s, e) -> ir.Span:
-        return ir.Span(file=self.file, line=s.line + 1, column=s.column + 1, end_line=e.line + 1, end_column=e.column + 1)
+        (line, col), (end_line, end_col) = self.position(s), self.position(e)
+        return ir.Span(file=self.file, line=line, column=col, end_line=end_line, end_column=end_col)
 
     def span(self, node: Node) -> ir.Span:
         return self._marks_span(node.start_mark, node.end_mark)
@@ -141,7 +154,7 @@ class YamlDoc:
         start = node.start_mark
         value = node.value
         raw = self.text[start.index : node.end_mark.index]
-        line0, col0 = start.line + 1, start.column + 1
+        line0, col0 = self.position(start)
         if "\n" not in raw and "\r" not in raw:
             shift = None
             if not node.style and raw == value:
