@@ -121,6 +121,13 @@ def _check_manifest(result: BuildResult, out: Path, on_disk: dict[str, bytes], d
             Span(file=path, line=first_difference(text, expected), column=1),
             hint=hint,
         )
+    elif version != __version__:
+        diags.warning(
+            "KD302",
+            f"{path} was written by kdsl {version}; this is kdsl {__version__}, whose outputs are the same",
+            Span(file=path, line=2, column=1),
+            hint="'kdsl build' records this version",
+        )
 
 
 def first_difference(old: str, new: str) -> int:

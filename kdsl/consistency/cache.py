@@ -3,7 +3,7 @@
 Reading generated files back is the slow part of ``kdsl check`` (unified-planning's and
 xmlschema's parsers, owlready2); the readers are deterministic, so what one found for given
 bytes it finds again. Each reading is stored under the SHA-256 of the reader's name, the
-versions of kdsl and of the tool, and the texts it read, as JSON of an
+versions of kdsl, of the readers' code and of the tool, and the texts it read, as JSON of an
 :class:`~kdsl.consistency.inventory.Inventory` (names and reload failures, no model spans —
 those come from the model at every run). A file that changed is read again; one that did not
 costs a hash.
@@ -18,6 +18,7 @@ import hashlib
 import json
 import os
 import tempfile
+from functools import lru_cache
 from pathlib import Path
 from typing import Any, Callable, Sequence, TypeVar
 
@@ -38,9 +39,19 @@ def cache_dir() -> Path | None:
     return Path(base) / "kdsl" / "consistency"
 
 
+@lru_cache(maxsize=1)
+def code_version() -> str:
+    """A hash of the readers' own code, so that a changed reader never meets an old reading."""
+    here = Path(__file__).parent
+    h = hashlib.sha256()
+    for p in sorted(here.glob("read_*.py")) + [here / "inventory.py"]:
+        h.update(p.read_bytes())
+    return h.hexdigest()[:16]
+
+
 def key(reader: str, version: str, texts: Sequence[str]) -> str:
     h = hashlib.sha256()
-    for part in (FORMAT, __version__, reader, version):
+    for part in (FORMAT, __version__, code_version(), reader, version):
         h.update(part.encode("utf-8") + b"\0")
     for text in texts:
         h.update(hashlib.sha256(text.encode("utf-8")).digest())

@@ -53,12 +53,12 @@ def expect_pddl(model: ir.Model) -> Expectations:
         for d, view in zip(group, views):
             ex.expect(
                 Element(kind, d.name, d.span), kind, _declared(view.text), f"a {kind} of {DOMAIN_FILE}",
-                file=DOMAIN_FILE, detail=len(d.params), detail_what="parameters", namespace="symbol", fold=True,
+                file=DOMAIN_FILE, detail=len(d.params), detail_what="number of parameters", namespace="symbol", fold=True,
             )  # fmt: skip
     for a, view in zip(model.actions, domain.actions):
         ex.expect(
             Element("action", a.name, a.span), ACTION, view.name, f"an action of {DOMAIN_FILE}",
-            file=DOMAIN_FILE, detail=len(a.params), detail_what="parameters", fold=True,
+            file=DOMAIN_FILE, detail=len(a.params), detail_what="number of parameters", fold=True,
         )  # fmt: skip
     for s, (path, problem) in zip(model.scenarios, lowered.problems.items()):
         scenario = Element("scenario", s.name, s.span)

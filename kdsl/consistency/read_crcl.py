@@ -20,26 +20,29 @@ def read_crcl(files: dict[str, str]) -> Inventory:
     text = files.get(COMMANDS_FILE)
     if text is None:
         return inv
-    try:
-        rows = list(csv.reader(io.StringIO(text, newline=""), strict=True))
-    except csv.Error as e:
-        inv.fail(Failure(COMMANDS_FILE, str(e), "csv"))
-        return inv
-    if not rows or rows[0] != HEADER:
-        inv.fail(Failure(COMMANDS_FILE, f"the header is {','.join(rows[0]) if rows else 'missing'}, not {','.join(HEADER)}", "csv", 1))
-        return inv
+    reader = csv.reader(io.StringIO(text, newline=""), strict=True)
     table: dict[str, list[list[object]]] = {}
-    for line, row in enumerate(rows[1:], start=2):
-        if len(row) != len(HEADER):
-            inv.fail(Failure(COMMANDS_FILE, f"row has {len(row)} fields, not {len(HEADER)}", "csv", line))
-            continue
-        action, step, command, arguments = row
-        try:
-            number = int(step)
-        except ValueError:
-            inv.fail(Failure(COMMANDS_FILE, f"step '{step}' is not an integer", "csv", line, None, ("action", action)))
-            continue
-        table.setdefault(action, []).append([number, command, arguments])
+    try:
+        header = next(reader, None)
+        if header != HEADER:
+            shown = ",".join(header) if header else "missing"
+            inv.fail(Failure(COMMANDS_FILE, f"the header is {shown}, not {','.join(HEADER)}", "csv", 1))
+            return inv
+        for row in reader:
+            line = reader.line_num
+            if len(row) != len(HEADER):
+                inv.fail(Failure(COMMANDS_FILE, f"row has {len(row)} fields, not {len(HEADER)}", "csv", line))
+                continue
+            action, step, command, arguments = row
+            try:
+                number = int(step)
+            except ValueError:
+                inv.fail(Failure(COMMANDS_FILE, f"step '{step}' is not an integer", "csv", line, None, (COMMANDS, action)))
+                continue
+            table.setdefault(action, []).append([number, command, arguments])
+    except csv.Error as e:
+        inv.fail(Failure(COMMANDS_FILE, str(e), "csv", reader.line_num))
+        return inv
     for action, steps in table.items():
         inv.add(COMMANDS, action, steps, COMMANDS_FILE)
     return inv

@@ -185,7 +185,7 @@ def _soap(world: Any, inv: Inventory) -> None:
     )
     for kind, query in queries:
         for x, name in _rows(world, query):
-            inv.add(kind, str(name), x.iri)
+            inv.add(kind, str(name), x.iri, inv.file_of(INDIVIDUAL, x.iri))
     problems: dict[str, dict[str, Any]] = {}
     query = f"SELECT DISTINCT ?x ?n WHERE {{ ?x a <{soap}PDDL_Problem> . ?x <{soap}hasProblem_Name> ?n }}"
     for x, name in _rows(world, query):
@@ -193,7 +193,7 @@ def _soap(world: Any, inv: Inventory) -> None:
         for (o,) in _rows(world, f"SELECT DISTINCT ?o WHERE {{ <{x.iri}> <{soap}hasProblem_Object> ?o }}"):
             entry["objects"].add(o.iri)
     for name, entry in problems.items():
-        inv.add(SOAP_PROBLEM, name, {"iri": entry["iri"], "objects": sorted(entry["objects"])})
+        inv.add(SOAP_PROBLEM, name, {"iri": entry["iri"], "objects": sorted(entry["objects"])}, inv.file_of(INDIVIDUAL, entry["iri"]))
 
 
 def _hermit(world: Any, inv: Inventory, java: str | None) -> None:

@@ -1,0 +1,225 @@
+"""``kdsl check``, the readers: a generated file its independent tool refuses is a KD303 at the model source.
+
+Each test breaks one file of the in-memory kitting build the way a faulty emitter would, then
+checks that the tool's own message comes through, with the generated file's line, anchored at
+the model element the text came from. Also: the cache (an unchanged file is not read again),
+the fast unified-planning environment (it reads exactly what the ordinary one reads), and
+HermiT behind --reason.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+
+from kdsl import ir
+from kdsl.build import BuildResult, compile_model
+from kdsl.consistency import cache
+from kdsl.consistency.artifacts import check_artifacts
+from kdsl.consistency.read_owl import read_owl
+from kdsl.consistency.read_pddl import _parse_up, read_pddl
+from kdsl.consistency.read_sql import read_sql, statements
+from kdsl.consistency.read_xsd import read_xsd
+from kdsl.consistency.worlds import instances
+from kdsl.diagnostics import Diagnostic, Diagnostics, render_all
+from tests.conftest import KITTING
+from tests.consistency_support import _own_cache, built_kitting, cell, check_cache, kdsl  # noqa: F401
+
+
+@pytest.fixture(scope="module")
+def kitting() -> BuildResult:
+    result = compile_model(KITTING)
+    assert result.ok, render_all(result.diagnostics.errors, result.sources)
+    return result
+
+
+def broken(result: BuildResult, rel: str, old: str, new: str) -> dict[str, str]:
+    files = dict(result.files)
+    assert old in files[rel], f"{old!r} not in {rel}"
+    files[rel] = files[rel].replace(old, new, 1)
+    return files
+
+
+def run(result: BuildResult, files: dict[str, str], reason: bool = False) -> list[Diagnostic]:
+    diags = Diagnostics()
+    check_artifacts(result, diags, reason=reason, files=files)
+    return diags.sorted()
+
+
+def reloads(found: list[Diagnostic]) -> list[Diagnostic]:
+    return [d for d in found if d.code == "KD303"]
+
+
+def line_of(text: str, needle: str) -> int:
+    return text[: text.index(needle)].count("\n") + 1
+
+
+def named(model: ir.Model, group: str, name: str) -> ir.Node:
+    return next(x for x in getattr(model, group) if x.name == name)
+
+
+# ------------------------------------------------------------------ each tool's refusal
+
+
+def test_a_pddl_syntax_error_points_at_its_action(kitting: BuildResult) -> None:
+    files = broken(kitting, "pddl/domain.pddl", "(:action put-part", "(:action put-part (")
+    found = reloads(run(kitting, files))
+    line = line_of(files["pddl/domain.pddl"], "(:action put-part")
+    span = named(kitting.model, "actions", "put-part").span
+    mine = [d for d in found if d.span == span]
+    assert mine and all(d.is_error for d in mine), render_all(found, kitting.sources)
+    assert any(re.match(rf"pddl/domain\.pddl:{line}:\d+ \(from action 'put-part'\) does not reload in pddl: Unexpected token", d.message) for d in mine), [d.message for d in mine]
+
+
+def test_what_only_unified_planning_refuses_is_caught(kitting: BuildResult) -> None:
+    # NIST's domain declares :derived-predicates; the pddl package reads it, unified-planning does not
+    files = broken(kitting, "pddl/domain.pddl", ":strips", ":strips :derived-predicates")
+    found = reloads(run(kitting, files))
+    assert [d.message.split(" does not reload in ")[1].split(":")[0] for d in found] == ["unified-planning"], render_all(found, kitting.sources)
+    assert found[0].span == kitting.model.ontology.span
+
+
+def test_a_negative_initial_value_is_a_warning_for_the_strict_reader(kitting: BuildResult) -> None:
+    rel = "pddl/problem-a2b1c1.pddl"
+    files = broken(kitting, rel, "(= (capacity-kit kit_a2b1c1 part_a_tray) 2)", "(= (capacity-kit kit_a2b1c1 part_a_tray) -2)")
+    model = kitting.model
+    a2b1c1 = named(model, "scenarios", "a2b1c1")
+    init = tuple(
+        c.model_copy(update={"right": ir.Number(value=-2)}) if isinstance(c, ir.Comparison) and c.left.function == "capacity-kit" and c.left.args[1] == "part_a_tray" else c
+        for c in a2b1c1.init
+    )
+    changed = model.model_copy(update={"scenarios": tuple(s.model_copy(update={"init": init}) if s is a2b1c1 else s for s in model.scenarios)})
+    result = BuildResult(changed, Diagnostics(), kitting.sources, kitting.files, kitting.owners, kitting.model_files)
+    found = reloads(run(result, files))
+    assert found and all(not d.is_error for d in found), render_all(found, kitting.sources)
+    assert "negative initial value" in found[0].message and found[0].span == a2b1c1.span
+
+
+def test_an_invalid_xml_value_points_at_its_world_instance(kitting: BuildResult) -> None:
+    rel = "xml/a2b1c1-world.xml"
+    files = broken(kitting, rel, "<X>8.5</X>", "<X>eight</X>")
+    found = reloads(run(kitting, files))
+    point = next(i for i in instances(named(kitting.model, "scenarios", "a2b1c1")) if i.name == "changing_station_point")
+    line = line_of(files[rel], "<X>eight</X>")
+    assert [d.span for d in found] == [point.span], render_all(found, kitting.sources)
+    assert found[0].message.startswith(f"{rel}:{line} (from world instance 'changing_station_point' of scenario 'a2b1c1') does not reload in xmlschema:")
+    assert "'eight'" in found[0].message and "/KittingWorkstation/" in found[0].message
+
+
+def test_a_schema_that_does_not_load_skips_its_worlds(kitting: BuildResult) -> None:
+    files = broken(kitting, "xsd/kitting.xsd", "<xs:complexType", "<xs:complexTyp")
+    found = run(kitting, files)
+    assert [d.message.split(" ")[0].split(":")[0] for d in reloads(found)] == ["xsd/kitting.xsd"], render_all(found, kitting.sources)
+    assert not [d for d in found if d.code == "KD301" and "xsd" in d.message], "no expectation is checked against a schema that failed"
+
+
+def test_a_failing_sql_statement_points_at_its_table(kitting: BuildResult) -> None:
+    rel = "sql/sqlite/a2b1c1-world.sql"
+    files = broken(kitting, rel, 'INSERT INTO "Robot" ("_NAME"', 'INSERT INTO "Robot" ("nope", "_NAME"')
+    found = reloads(run(kitting, files))
+    robot = named(kitting.model, "classes", "Robot")
+    line = line_of(files[rel], 'INSERT INTO "Robot" ("nope"')
+    assert [(d.span, d.message.split(" (from")[0]) for d in found] == [(robot.span, f"{rel}:{line}")], render_all(found, kitting.sources)
+    assert "table Robot has no column named nope" in found[0].message
+
+
+def test_a_dangling_sql_reference_is_caught(kitting: BuildResult) -> None:
+    rel = "sql/sqlite/a2b2c1-world.sql"
+    text = kitting.files[rel]
+    last_link = [line for line in text.splitlines() if line.startswith('INSERT INTO "hasPartsTrayWithParts_Part"')][-1]
+    files = broken(kitting, rel, last_link, last_link.replace("');", "_gone');"))
+    found = reloads(run(kitting, files))
+    assert len(found) == 1 and "FOREIGN KEY constraint failed" in found[0].message, render_all(found, kitting.sources)
+
+
+def test_an_owl_file_that_does_not_parse_is_one_finding(kitting: BuildResult) -> None:
+    files = broken(kitting, "owl/soap.owl", "</rdf:RDF>", "<unclosed")
+    found = reloads(run(kitting, files))
+    # the scenario ontologies import soap.owl: not loaded, not reported again
+    assert [d.message.split(":")[0] for d in found] == ["owl/soap.owl"], render_all(found, kitting.sources)
+    assert "owlready2" in found[0].message and found[0].span == kitting.model.ontology.span
+
+
+def test_a_bad_command_row_points_at_its_action(kitting: BuildResult) -> None:
+    files = broken(kitting, "crcl/commands.csv", "take-part,3,", "take-part,three,")
+    found = reloads(run(kitting, files))
+    assert any(d.span == named(kitting.model, "actions", "take-part").span and "step 'three' is not an integer" in d.message for d in found), render_all(found, kitting.sources)
+
+
+# ------------------------------------------------------------------ the readers' own behaviour
+
+
+def test_sql_statements_keep_their_lines() -> None:
+    script = "-- a comment\nCREATE TABLE t (\n  a TEXT\n);\n\nINSERT INTO t VALUES ('x;\ny');\nINSERT INTO t VALUES ('z');\n"
+    assert [(line, s.split()[0]) for line, s in statements(script)] == [(2, "CREATE"), (6, "INSERT"), (8, "INSERT")]
+
+
+def test_unified_planning_reads_the_same_with_the_fast_environment(kitting: BuildResult) -> None:
+    from unified_planning.io import PDDLReader
+
+    domain = kitting.files["pddl/domain.pddl"]
+    problem = kitting.files["pddl/problem-a4b4c2.pddl"]
+    fast = _parse_up(domain, problem)
+    ordinary = PDDLReader().parse_problem_string(domain, problem)
+    assert str(fast) == str(ordinary)
+
+
+def test_an_unchanged_file_is_not_read_again(kitting: BuildResult, monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
+    monkeypatch.setenv("KDSL_CACHE_DIR", str(tmp_path))
+    sql = {p: t for p, t in kitting.files.items() if p.startswith("sql/")}
+    first = read_sql(sql)
+    assert list((tmp_path / "consistency").glob("*.json"))
+
+    def no_reading(*args, **kwargs):
+        raise AssertionError("read again")
+
+    import kdsl.consistency.read_sql as read_sql_module
+
+    monkeypatch.setattr(read_sql_module, "_schema", no_reading)
+    monkeypatch.setattr(read_sql_module, "_world", no_reading)
+    assert read_sql(sql).to_json() == first.to_json()
+    changed = dict(sql)
+    changed["sql/sqlite/a2b1c1-world.sql"] += "\n"
+    with pytest.raises(AssertionError, match="read again"):
+        read_sql(changed)
+    monkeypatch.setenv("KDSL_NO_CACHE", "1")
+    with pytest.raises(AssertionError, match="read again"):
+        read_sql(sql)
+
+
+def test_a_cache_that_cannot_be_written_is_no_error(kitting: BuildResult, monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
+    blocker = tmp_path / "file"
+    blocker.write_text("not a folder", encoding="utf-8")
+    monkeypatch.setenv("KDSL_CACHE_DIR", str(blocker))
+    xsd = {p: t for p, t in kitting.files.items() if p.startswith(("xsd/", "xml/"))}
+    assert not read_xsd(xsd).failures
+    assert cache.cache_dir() == blocker / "consistency"
+
+
+def test_the_pddl_reader_keeps_the_case_of_names(kitting: BuildResult) -> None:
+    inv = read_pddl({p: t for p, t in kitting.files.items() if p.startswith("pddl/")})
+    assert "EndEffector" in inv.of("type") and "put-part" in inv.of("action")
+    assert inv.get("object", "a2b1c1/kit_a2b1c1") == "Kit"
+
+
+# ------------------------------------------------------------------ HermiT, with --reason only
+
+
+def test_reason_runs_hermit_on_the_ontologies(cell: Path, java: str) -> None:
+    code, output = kdsl("check", cell, "--reason")
+    assert code == 0, output
+
+
+def test_hermit_finds_an_inconsistent_ontology(kitting: BuildResult, java: str) -> None:
+    owl = {p: t for p, t in kitting.files.items() if p.startswith("owl/")}
+    rel = "owl/a2b1c1-init.owl"
+    # the world's robot made a Part as well: Robot and Part are disjoint (single inheritance)
+    text = owl[rel]
+    at = text.index('rdf:about="&scenario;robot_1"')
+    close = text.index(">", at) + 1
+    owl[rel] = text[:close] + '\n        <rdf:type rdf:resource="&kitting;Part"/>' + text[close:]
+    assert not read_owl(owl).failures, "owlready2 alone loads it"
+    inv = read_owl(owl, reason=True)
+    assert [f.tool for f in inv.failures] == ["HermiT"] and "inconsistent" in inv.failures[0].message
