@@ -223,3 +223,20 @@ def test_hermit_finds_an_inconsistent_ontology(kitting: BuildResult, java: str) 
     assert not read_owl(owl).failures, "owlready2 alone loads it"
     inv = read_owl(owl, reason=True)
     assert [f.tool for f in inv.failures] == ["HermiT"] and "inconsistent" in inv.failures[0].message
+
+
+# ------------------------------------------------------------------ side by side
+
+
+def test_the_readers_give_the_same_findings_in_one_process_or_several(kitting: BuildResult, monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
+    files = broken(kitting, "xml/a2b1c1-world.xml", "<X>8.5</X>", "<X>eight</X>")
+    files = broken(kitting, "crcl/commands.csv", "take-part,3,", "take-part,three,") | {"xml/a2b1c1-world.xml": files["xml/a2b1c1-world.xml"]}
+    seen = []
+    for jobs in ("1", "2"):
+        monkeypatch.setenv("KDSL_JOBS", jobs)
+        monkeypatch.setenv("KDSL_CACHE_DIR", str(tmp_path / jobs))  # each reads everything itself
+        diags = Diagnostics()
+        inventories = check_artifacts(kitting, diags, files=files)
+        seen.append(([d.to_json() for d in diags], {t: inv.to_json() for t, inv in inventories.items()}))
+    assert seen[0] == seen[1]
+    assert len([d for d in seen[0][0] if d["code"] == "KD303"]) == 2

@@ -22,17 +22,22 @@ from typing import Callable
 from kdsl import ir
 from kdsl.build import BuildResult
 from kdsl.consistency.compare import compare
+from kdsl.consistency.jobs import Job, run_jobs
 from kdsl.consistency.expect import Expectations
 from kdsl.consistency.inventory import Inventory
 from kdsl.diagnostics import Diagnostics
 from kdsl.frontend.files import display_path
 
 Reader = Callable[[dict[str, str]], Inventory]
+OWL_PDDL, UP = "owl-pddl", "pddl-unified-planning"
+# Rough cost of each job on the kitting model (seconds, cold), so the pool starts the longest first.
+_COST = {UP: 0.75, "pddl": 0.6, OWL_PDDL: 0.5, "owl": 0.45, "xsd": 0.25, "sql": 0.15, "crcl": 0.0}
 Expecter = Callable[[ir.Model], Expectations]
 
 
 def _targets() -> dict[str, tuple[Reader, Expecter]]:
-    """Each checked target's reader and expectations, imported only when used."""
+    """Each checked target's reader and expectations, imported only when used (PDDL's reader is
+    split in two parts, which run side by side: see _parts)."""
     from kdsl.consistency.expect_crcl import expect_crcl
     from kdsl.consistency.expect_owl import expect_owl
     from kdsl.consistency.expect_pddl import expect_pddl
@@ -79,32 +84,60 @@ def check_artifacts(
     for rel, owner in result.owners.items():
         if rel in files:
             by_target.setdefault(owner, {})[rel] = files[rel]
-    inventories: dict[str, Inventory] = {}
-    for target, (read, expect) in _targets().items():
-        if target not in by_target:
-            continue  # not built: nothing to read, nothing to owe
-        t0 = time.perf_counter()
-        own = by_target[target]
-        if target == "owl":
-            from kdsl.consistency.read_owl import read_owl
+    checked = {t: rt for t, rt in _targets().items() if t in by_target}  # a target not built owes nothing
+    jobs: dict[str, Job] = {}
+    for t, (read, _) in checked.items():
+        for name, part in _parts(t, read, reason).items():
+            jobs[name] = (part, by_target[t])
+    if "owl" in checked:  # the OWL target's own OWL → PDDL comparison, side by side with the readers
+        from kdsl.consistency import cross
 
-            inv = read_owl(own, reason=reason)
-        else:
-            inv = read(own)
-        compare(expect(model), inv, files, shown, diags)
-        inventories[target] = inv
+        jobs[OWL_PDDL] = (cross.owl_pddl, (model, files, result.model_files))
+    t0 = time.perf_counter()
+    done = run_jobs(dict(sorted(jobs.items(), key=lambda job: _COST.get(job[0], 0), reverse=True)))
+    result.timings["check read"] = time.perf_counter() - t0
+    owl_pddl = done.pop(OWL_PDDL, [])
+    inventories = {t: _joined(t, done) for t in checked}
+    for target, (_, expect) in checked.items():
+        t0 = time.perf_counter()
+        compare(expect(model), inventories[target], files, shown, diags)
         result.timings[f"check {target}"] = time.perf_counter() - t0
-    _cross(result, model, files, inventories, diags)
+    _cross(result, model, inventories, owl_pddl, diags)
     return inventories
 
 
-def _cross(result: BuildResult, model: ir.Model, files: dict[str, str], inventories: dict[str, Inventory], diags: Diagnostics) -> None:
+def _parts(target: str, read: Reader, reason: bool) -> dict[str, Reader]:
+    """The jobs that read one target: most are one; PDDL's two readers are two."""
+    if target == "pddl":
+        from kdsl.consistency.read_pddl import read_with_pddl, read_with_unified_planning
+
+        return {"pddl": read_with_pddl, UP: read_with_unified_planning}
+    if target == "owl" and reason:
+        return {"owl": _read_owl_reasoning}
+    return {target: read}
+
+
+def _joined(target: str, done: dict[str, Inventory]) -> Inventory:
+    if target == "pddl":
+        from kdsl.consistency.read_pddl import combine
+
+        return combine(done["pddl"], done[UP])
+    return done[target]
+
+
+def _read_owl_reasoning(files: dict[str, str]) -> Inventory:
+    from kdsl.consistency.read_owl import read_owl
+
+    return read_owl(files, reason=True)
+
+
+def _cross(result: BuildResult, model: ir.Model, inventories: dict[str, Inventory], owl_pddl: list, diags: Diagnostics) -> None:
     from kdsl.consistency import cross
 
     t0 = time.perf_counter()
     if "crcl" in inventories and "sql" in inventories:
         cross.commands_agree(model, inventories["crcl"], inventories["sql"], diags)
     owl = inventories.get("owl")
-    if owl is not None and not any(f.severity == "error" for f in owl.failures):
-        cross.owl_pddl(model, files, result.model_files, diags)
+    if owl is not None and not any(f.severity == "error" for f in owl.failures):  # else its KD303 says it
+        diags.extend(owl_pddl)
     result.timings["check cross"] = time.perf_counter() - t0

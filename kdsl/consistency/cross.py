@@ -40,14 +40,15 @@ def commands_agree(model: ir.Model, crcl: Inventory, sql: Inventory, diags: Diag
         )
 
 
-def owl_pddl(model: ir.Model, files: dict[str, str], model_files: list[Path], diags: Diagnostics) -> None:
+def owl_pddl(job: tuple[ir.Model, dict[str, str], list[Path]]) -> list[Diagnostic]:
     """The OWL target's own comparison of its ontologies with the PDDL output, cached."""
+    model, files, model_files = job
     check = _owl_pddl_check()
     if check is None:
-        return
+        return []
     relevant = {p: t for p, t in files.items() if p.startswith(("owl/", "pddl/"))}
     if not any(p.startswith("owl/") for p in relevant):
-        return
+        return []
     # The diagnostics carry model spans, so the key holds the model's files (and the folder
     # their names are shown from) besides the generated texts.
     texts = [os.getcwd()]
@@ -55,8 +56,7 @@ def owl_pddl(model: ir.Model, files: dict[str, str], model_files: list[Path], di
         texts += [str(p), p.read_text(encoding="utf-8", errors="replace")]
     for p in sorted(relevant):
         texts += [p, relevant[p]]
-    found = cached_value("kdsl:owl-pddl", "1", texts, lambda: check(relevant, model), _encode, _decode)
-    diags.extend(found)
+    return cached_value("kdsl:owl-pddl", "1", texts, lambda: check(relevant, model), _encode, _decode)
 
 
 def _owl_pddl_check():

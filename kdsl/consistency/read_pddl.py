@@ -33,20 +33,53 @@ _ACTION_HEAD = re.compile(r"\(:action\s+(\S+)", re.IGNORECASE)
 
 def read_pddl(files: dict[str, str]) -> Inventory:
     """The PDDL target's inventory from its files (``files``: relative path → text)."""
+    return combine(read_with_pddl(files), read_with_unified_planning(files))
+
+
+def _problems(files: dict[str, str]) -> list[str]:
+    return sorted(p for p in files if p.startswith(PROBLEM_PREFIX) and p.endswith(".pddl"))
+
+
+def read_with_pddl(files: dict[str, str]) -> Inventory:
+    """The ``pddl`` package's reading: the inventory proper."""
     inv = Inventory("pddl")
     domain = files.get(DOMAIN_FILE)
     if domain is not None:
         inv.merge(cached("pddl-package:domain", _pddl_version(), [DOMAIN_FILE, domain], lambda: _domain(domain)))
-    problems = sorted(p for p in files if p.startswith(PROBLEM_PREFIX) and p.endswith(".pddl"))
-    for rel in problems:
+    for rel in _problems(files):
         text = files[rel]
         inv.merge(cached("pddl-package:problem", _pddl_version(), [rel, text], lambda: _problem(rel, text)))
-    if domain is not None and not inv.failed(DOMAIN_FILE):
-        for rel in problems or [None]:
-            text = files[rel] if rel else None
-            unit = [DOMAIN_FILE, domain] + ([rel, text] if rel and text is not None else [])
-            inv.merge(cached("unified-planning:problem", _up_version(), unit, lambda: _unified_planning(domain, rel, text)))
-        _compare_readers(inv, problems)
+    return inv
+
+
+def read_with_unified_planning(files: dict[str, str]) -> Inventory:
+    """unified-planning's reading of each problem with the domain (the domain alone if there is none)."""
+    inv = Inventory("pddl")
+    domain = files.get(DOMAIN_FILE)
+    if domain is None:
+        return inv
+    for rel in _problems(files) or [None]:
+        text = files[rel] if rel else None
+        unit = [DOMAIN_FILE, domain] + ([rel, text] if rel and text is not None else [])
+        inv.merge(cached("unified-planning:problem", _up_version(), unit, lambda: _unified_planning(domain, rel, text)))
+    return inv
+
+
+def combine(package: Inventory, up: Inventory) -> Inventory:
+    """Both readings in one inventory; unified-planning must see what the pddl package saw.
+
+    When the pddl package refuses the domain, that is the finding: unified-planning's view of
+    the same file is left out.
+    """
+    inv = Inventory("pddl")
+    inv.merge(package)
+    if package.failed(DOMAIN_FILE):
+        for f in up.failures:
+            if f.file != DOMAIN_FILE:
+                inv.fail(f)
+        return inv
+    inv.merge(up)
+    _compare_readers(inv)
     return inv
 
 
@@ -264,7 +297,7 @@ def _unified_planning(domain: str, rel: str | None, problem: str | None) -> Inve
     return inv
 
 
-def _compare_readers(inv: Inventory, problems: list[str]) -> None:
+def _compare_readers(inv: Inventory) -> None:
     """unified-planning must see the actions, fluents and objects the pddl package saw."""
     if not inv.of(ACTION) and not inv.of(UP_ACTION):
         return

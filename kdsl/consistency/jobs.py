@@ -1,0 +1,48 @@
+"""Consistency stage: the readers run side by side, in forked worker processes where that helps.
+
+Reading the targets back is CPU-bound Python (parsers), so threads would not help; on Linux
+the readers run in a small pool of forked processes (forking shares the loaded modules and
+the files to read at no cost, and only the inventories come back). ``KDSL_JOBS`` sets the
+number of processes (default: two, or one on a machine with one CPU); ``KDSL_JOBS=1`` reads
+everything in the calling process. The results are collected in job order, so the
+diagnostics do not depend on which process finished first.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+import sys
+from concurrent.futures import ProcessPoolExecutor
+from typing import Any, Callable
+
+Job = tuple[Callable[[Any], Any], Any]  # a function and its one argument
+
+_PENDING: dict[str, Job] = {}  # the jobs of the pool being run, inherited by the forked workers
+
+
+def workers() -> int:
+    wanted = os.environ.get("KDSL_JOBS", "")
+    if wanted.isdigit() and int(wanted) >= 1:
+        return int(wanted)
+    return min(2, os.cpu_count() or 1)
+
+
+def run_jobs(jobs: dict[str, Job]) -> dict[str, Any]:
+    """``{name: fn(arg)}`` for every job, in parallel when it pays; in ``jobs``' order."""
+    n = min(workers(), len(jobs))
+    if n <= 1 or sys.platform != "linux" or "fork" not in multiprocessing.get_all_start_methods():
+        return {name: fn(arg) for name, (fn, arg) in jobs.items()}
+    _PENDING.clear()
+    _PENDING.update(jobs)
+    try:
+        with ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context("fork")) as pool:
+            futures = {name: pool.submit(_run, name) for name in jobs}
+            return {name: future.result() for name, future in futures.items()}
+    finally:
+        _PENDING.clear()
+
+
+def _run(name: str) -> Any:
+    fn, arg = _PENDING[name]
+    return fn(arg)
