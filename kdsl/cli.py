@@ -86,9 +86,9 @@ FormatOpt = typer.Option(Format.text, "--format", help="How to print diagnostics
 @app.command()
 def build(
     model_dir: Path = ModelDir,
-    out: Optional[Path] = typer.Option(None, "--out", help="Output folder [default: MODEL_DIR/generated]."),
+    out: Optional[Path] = typer.Option(None, "--out", help="Output folder (default: MODEL_DIR/generated)."),
     target: Optional[list[str]] = typer.Option(
-        None, "--target", "-t", help="Build only this target (repeatable); the other targets' files are kept."
+        None, "--target", "-t", help="Build only this target (repeatable): pddl, owl, xsd, sql, crcl or docs; the other targets' files are kept."
     ),
     fmt: Format = FormatOpt,
 ) -> None:
@@ -117,11 +117,12 @@ def check(
     model_dir: Path = ModelDir,
     fix: bool = typer.Option(False, "--fix", help="Rebuild the generated output when it is out of date."),
     reason: bool = typer.Option(False, "--reason", help="Also run the HermiT reasoner on every ontology (needs Java)."),
-    out: Optional[Path] = typer.Option(None, "--out", help="The generated folder to compare [default: MODEL_DIR/generated]."),
+    out: Optional[Path] = typer.Option(None, "--out", help="The generated folder to compare (default: MODEL_DIR/generated)."),
     fmt: Format = FormatOpt,
 ) -> None:
-    """Check the model: semantic rules, every target's limits, agreement between the generated
-    artifacts, and that the committed generated output is in sync with the model."""
+    """Check the model: semantic rules, target limits, agreement between the artifacts, and that the generated output is in sync.
+
+    Exits 1 when anything is wrong; 'kdsl build' (or --fix) brings the generated output up to date."""
     from kdsl import build as b
 
     result = b.compile_model(model_dir)
