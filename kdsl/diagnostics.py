@@ -76,6 +76,9 @@ CODES: dict[str, str] = {
     # KD5xx: run time
     "KD501": "planning failed",
     "KD502": "database error",
+    "KD503": "plan cannot be bound to the world",
+    "KD504": "spatial definition disagrees with the plan",
+    "KD505": "action failed and was not recovered",
     # KD6xx: importers (documents of other tools read into a model)
     "KD601": "XML document is not well-formed",
     "KD602": "unknown element",
