@@ -102,8 +102,9 @@ def test_an_invalid_xml_value_points_at_its_world_instance(kitting: BuildResult)
     files = broken(kitting, rel, "<X>8.5</X>", "<X>eight</X>")
     found = reloads(run(kitting, files))
     point = next(i for i in instances(named(kitting.model, "scenarios", "a2b1c1")) if i.name == "changing_station_point")
+    x = next(slot for slot in point.slots if slot.attribute == "X")
     line = line_of(files[rel], "<X>eight</X>")
-    assert [d.span for d in found] == [point.span], render_all(found, kitting.sources)
+    assert [d.span for d in found] == [x.span], render_all(found, kitting.sources)
     assert found[0].message.startswith(f"{rel}:{line} (from world instance 'changing_station_point' of scenario 'a2b1c1') does not reload in xmlschema:")
     assert "'eight'" in found[0].message and "/KittingWorkstation/" in found[0].message
 
@@ -115,14 +116,22 @@ def test_a_schema_that_does_not_load_skips_its_worlds(kitting: BuildResult) -> N
     assert not [d for d in found if d.code == "KD301" and "xsd" in d.message], "no expectation is checked against a schema that failed"
 
 
-def test_a_failing_sql_statement_points_at_its_table(kitting: BuildResult) -> None:
+def test_a_failing_sql_insert_points_at_its_world_instance(kitting: BuildResult) -> None:
     rel = "sql/sqlite/a2b1c1-world.sql"
-    files = broken(kitting, rel, 'INSERT INTO "Robot" ("_NAME"', 'INSERT INTO "Robot" ("nope", "_NAME"')
+    files = broken(kitting, rel, 'INSERT INTO "Robot" ("_NAME"', 'INSERT INTO "Robot" ("_NAME", "nope"')
     found = reloads(run(kitting, files))
-    robot = named(kitting.model, "classes", "Robot")
-    line = line_of(files[rel], 'INSERT INTO "Robot" ("nope"')
+    robot = next(i for i in instances(named(kitting.model, "scenarios", "a2b1c1")) if i.name == "robot_1")
+    line = line_of(files[rel], 'INSERT INTO "Robot" ("_NAME", "nope"')
     assert [(d.span, d.message.split(" (from")[0]) for d in found] == [(robot.span, f"{rel}:{line}")], render_all(found, kitting.sources)
     assert "table Robot has no column named nope" in found[0].message
+
+
+def test_a_failing_sql_schema_statement_points_at_its_class(kitting: BuildResult) -> None:
+    rel = "sql/sqlite/schema.sql"
+    files = broken(kitting, rel, 'CREATE TABLE "Robot" (', 'CREATE TABLE "Robot" (\n    "_NAME" TEXT,')
+    found = reloads(run(kitting, files))
+    assert [d.span for d in found] == [named(kitting.model, "classes", "Robot").span], render_all(found, kitting.sources)
+    assert "duplicate column name: _NAME" in found[0].message
 
 
 def test_a_dangling_sql_reference_is_caught(kitting: BuildResult) -> None:
@@ -207,11 +216,13 @@ def test_the_pddl_reader_keeps_the_case_of_names(kitting: BuildResult) -> None:
 # ------------------------------------------------------------------ HermiT, with --reason only
 
 
+@pytest.mark.java
 def test_reason_runs_hermit_on_the_ontologies(cell: Path, java: str) -> None:
     code, output = kdsl("check", cell, "--reason")
     assert code == 0, output
 
 
+@pytest.mark.java
 def test_hermit_finds_an_inconsistent_ontology(kitting: BuildResult, java: str) -> None:
     owl = {p: t for p, t in kitting.files.items() if p.startswith("owl/")}
     rel = "owl/a2b1c1-init.owl"

@@ -16,14 +16,16 @@ import re
 from typing import Any, Callable
 
 from kdsl.consistency.expect import Element, Expect, Expectations
-from kdsl.consistency.inventory import ACTION, Failure, Inventory
+from kdsl.consistency.inventory import Failure, Inventory
 from kdsl.diagnostics import Diagnostic, Diagnostics, Severity
 from kdsl.ir import Span
 
 Shown = Callable[[str], str]  # relative path under generated/ → the path to show
 
-HINT_MISSING = "kdsl's {target} output should hold it: rebuild with 'kdsl build'; after a fresh build this is a kdsl bug"
-HINT_RELOAD = "kdsl wrote a file that {tool} refuses; after a fresh build this is a kdsl bug: please report it with the model"
+# kdsl check reads a fresh build, so each of these is a fault of kdsl's, not of the model.
+HINT_MISSING = "the {target} target left it out of a fresh build: this is a kdsl bug; please report it with the model"
+HINT_EXTRA = "the {target} target wrote it from nothing in the model: this is a kdsl bug; please report it with the model"
+HINT_RELOAD = "kdsl wrote a file that {tool} refuses: this is a kdsl bug (or a construct the target should have refused); please report it with the model"
 
 
 def compare(ex: Expectations, inv: Inventory, files: dict[str, str], shown: Shown, diags: Diagnostics) -> None:
@@ -102,8 +104,7 @@ def _claims(ex: Expectations, inv: Inventory, failed: set[str], files: dict[str,
                 "KD301",
                 f"{where} has the {claim.what} {claim.show(name)}, which comes from nothing in the model",
                 _locate(file, name, files, shown),
-                hint=f"kdsl's {ex.target} output should hold only what the model defines: rebuild with 'kdsl build'; "
-                "after a fresh build this is a kdsl bug",
+                hint=HINT_EXTRA.format(target=ex.target),
             )
 
 
@@ -158,18 +159,15 @@ def _last(name: str) -> str:
 # ------------------------------------------------------------------ files that do not reload
 
 
-def _anchor_key(f: Failure) -> tuple[str, str] | None:
-    """The expectation key of a failure's anchor: the target name its reader saw."""
+def _anchored(ex: Expectations, index: dict[tuple[str, str], Element], f: Failure) -> Element | None:
+    """The model element a failure's anchor names: the anchor is an inventory key (kind, name)."""
     if f.anchor is None:
         return None
     kind, name = f.anchor
-    if kind == ACTION:
-        return ACTION, name.lower()
-    if kind == "instance":
-        return "world-name", f"{f.file}/{name}"
-    if kind == "table":
-        return "table", f"{f.file.split('/')[1]}/{name}".lower()
-    return kind, name
+    found = ex.anchors.get((kind, name)) or index.get((kind, name)) or index.get((kind, name.lower()))
+    if found is None and kind == "slot":  # an attribute the model has not: its instance
+        return _anchored(ex, index, Failure(f.file, f.message, f.tool, anchor=("world-name", name.rsplit("/", 1)[0])))
+    return found
 
 
 def _failures(ex: Expectations, inv: Inventory, files: dict[str, str], shown: Shown, diags: Diagnostics) -> None:
@@ -177,8 +175,7 @@ def _failures(ex: Expectations, inv: Inventory, files: dict[str, str], shown: Sh
     for e in ex.expects:
         index.setdefault((e.kind, e.name.lower() if e.fold else e.name), e.element)
     for f in inv.failures:
-        key = _anchor_key(f)
-        element = (index.get(key) if key else None) or ex.file_elements.get(f.file) or ex.default_element
+        element = _anchored(ex, index, f) or ex.file_elements.get(f.file) or ex.default_element
         f = ex.adjust(f) if ex.adjust is not None else f
         position = f"{f.file}:{f.line}" + (f":{f.column}" if f.column else "") if f.line else f.file
         span = element.span if element is not None and element.span is not None else _file_span(f, shown)

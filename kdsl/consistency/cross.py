@@ -36,7 +36,7 @@ def commands_agree(model: ir.Model, crcl: Inventory, sql: Inventory, diags: Diag
             f"the robot commands of action '{action}' differ between {COMMANDS_FILE} ({len(mine)} rows) and the "
             f"CommandTemplate table of {SQLITE_SCHEMA} ({len(theirs)} rows), from step {first + 1}",
             spans.get(action),
-            hint="both come from the action's robot commands: rebuild with 'kdsl build'; after a fresh build this is a kdsl bug",
+            hint="both come from the action's robot commands in one fresh build: this is a kdsl bug; please report it with the model",
         )
 
 

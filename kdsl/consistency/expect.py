@@ -107,6 +107,8 @@ class Expectations:
     # a generated file → the model element it comes from (reload failures without an anchor)
     file_elements: dict[str, Element] = field(default_factory=dict)
     default_element: Element | None = None
+    # extra places a reload failure's anchor can name: (kind, key) → element (a slot of an instance)
+    anchors: dict[tuple[str, str], Element] = field(default_factory=dict)
     # how the target judges a reload failure (a warning the target's check gave already, ...)
     adjust: Callable[[Failure], Failure] | None = None
 

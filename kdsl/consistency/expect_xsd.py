@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from kdsl import ir
 from kdsl.consistency.expect import Element, Expectations
-from kdsl.consistency.read_xsd import COMPLEX, CONTENT, ELEMENT, SIMPLE, WORLD, WORLD_NAME
+from kdsl.consistency.read_xsd import COMPLEX, CONTENT, ELEMENT, SIMPLE, SLOT, WORLD, WORLD_NAME
 from kdsl.consistency.worlds import instances
 from kdsl.lower.xml_model import NAME_ELEMENT, XmlModel, type_name
 
@@ -57,6 +57,8 @@ def expect_xsd(model: ir.Model) -> Expectations:
                     Element("instance", f"{s.name}/{inst.name}", inst.span), WORLD_NAME, f"{path}/{inst.name}",
                     f"an element of {path}", file=path, namespace=f"world of scenario {s.name}",
                 )  # fmt: skip
+            for slot in inst.slots:
+                ex.anchors[(SLOT, f"{path}/{inst.name}/{slot.attribute}")] = Element("instance", f"{s.name}/{inst.name}", slot.span or inst.span)
     ex.claim(COMPLEX, "complex type")
     ex.claim(SIMPLE, "simple type")
     ex.claim(CONTENT, "element", show=_content_label)

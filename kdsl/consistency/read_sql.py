@@ -27,6 +27,8 @@ ROOT_CLASS = "_CLASS"
 KEY = "_NAME"
 
 _CREATE = re.compile(r'^CREATE\s+(TABLE|VIEW)\s+(?:IF\s+NOT\s+EXISTS\s+)?([`"])((?:(?!\2).|\2\2)+)\2', re.MULTILINE | re.IGNORECASE)
+# INSERT INTO "T" ("_NAME", ...) VALUES ('name', ...) — and ("_OWNER", ...) for a link row
+_INSERT_OBJECT = re.compile(r"""INSERT INTO "[^"]+" \("(?:_NAME|_OWNER)"[^)]*\) VALUES \('((?:[^']|'')*)'""")
 _TABLE_IN = re.compile(r'(?:INTO|TABLE|FROM|UPDATE)\s+([`"])((?:(?!\1).)+)\1', re.IGNORECASE)
 
 
@@ -89,12 +91,22 @@ def run(db: sqlite3.Connection, rel: str, script: str) -> Failure | None:
         except sqlite3.Error as e:
             if db.in_transaction:
                 db.execute("ROLLBACK")
-            m = _TABLE_IN.search(statement)
-            anchor = ("table", m.group(2)) if m else None
-            return Failure(rel, f"{e} in: {_first_line(statement)}", "sqlite", line, None, anchor)
+            return Failure(rel, f"{e} in: {_first_line(statement)}", "sqlite", line, None, _anchor(rel, statement))
     if db.in_transaction:
         db.execute("ROLLBACK")
         return Failure(rel, "the script leaves a transaction open", "sqlite")
+    return None
+
+
+def _anchor(rel: str, statement: str) -> tuple[str, str] | None:
+    """The world object a world script's INSERT is about, else the table a statement names."""
+    m = _INSERT_OBJECT.match(statement.strip())
+    if m and rel.endswith("-world.sql"):
+        scenario = rel.rsplit("/", 1)[1][: -len("-world.sql")]
+        return OBJECT, f"{scenario}/{m.group(1).replace(chr(39) * 2, chr(39))}"
+    m = _TABLE_IN.search(statement)
+    if m:
+        return TABLE, f"{rel.split('/')[1]}/{m.group(2)}"
     return None
 
 
@@ -156,7 +168,7 @@ def _world(schema: str, rel: str, text: str) -> Inventory:
         violations = db.execute("PRAGMA foreign_key_check").fetchall()
         if violations:
             table, rowid, parent, _ = violations[0]
-            failure = Failure(rel, f"{len(violations)} foreign key(s) name no row, first in {table} (to {parent})", "sqlite", anchor=("table", table))
+            failure = Failure(rel, f"{len(violations)} foreign key(s) name no row, first in {table} (to {parent})", "sqlite", anchor=(TABLE, f"{SQLITE}/{table}"))
     if failure is not None:
         inv.fail(failure)
         return inv

@@ -20,7 +20,7 @@ from kdsl.consistency.inventory import Failure, Inventory
 COMPLEX, SIMPLE, ELEMENT, WORLD = "complexType", "simpleType", "element", "world"
 CONTENT = "xsd-content"  # "<type>/<element>": an element of a complex type's content
 WORLD_NAME = "world-name"  # "<world file>/<name>": the Name of an element of a world document
-INSTANCE = "instance"  # anchor kind: a world instance, by name
+SLOT = "slot"  # anchor kind: "<world file>/<instance>/<attribute>", an attribute value of a world instance
 NAME_ELEMENT = "Name"
 
 
@@ -103,10 +103,11 @@ def _world(schema_text: str, rel: str, text: str) -> Inventory:
     for error in _load(schema_text).iter_errors(root):
         elem = getattr(error, "elem", None)
         line = lines.get(id(elem)) if elem is not None else None
-        owner = _owner(elem, parents)
+        owner, slot = _owner(elem, parents)
         path = getattr(error, "path", None)
         message = _reason(error) + (f" (at {path})" if path else "")
-        inv.fail(Failure(rel, message, "xmlschema", line, None, (INSTANCE, owner) if owner else None))
+        anchor = (SLOT, f"{rel}/{owner}/{slot}") if owner and slot else (WORLD_NAME, f"{rel}/{owner}") if owner else None
+        inv.fail(Failure(rel, message, "xmlschema", line, None, anchor))
         if len(inv.failures) >= 5:  # the first few say enough; a broken emitter gives thousands
             break
     return inv
@@ -119,16 +120,18 @@ def _name(el: Any) -> str | None:
     return None
 
 
-def _owner(elem: Any, parents: dict[Any, Any]) -> str | None:
-    """The ``Name`` of the nearest element at or above ``elem`` that has one."""
+def _owner(elem: Any, parents: dict[Any, Any]) -> tuple[str | None, str | None]:
+    """The ``Name`` of the nearest element at or above ``elem`` that has one, and the tag of
+    the child of that element that holds ``elem`` (its attribute), if any."""
+    child = None
     while elem is not None:
         if elem.tag == NAME_ELEMENT and elem in parents:
-            elem = parents[elem]
+            child, elem = None, parents[elem]
         name = _name(elem)
         if name:
-            return name
-        elem = parents.get(elem)
-    return None
+            return name, child.tag if child is not None else None
+        child, elem = elem, parents.get(elem)
+    return None, None
 
 
 def parse_with_lines(text: str) -> tuple[Any, dict[int, int]]:
