@@ -36,6 +36,7 @@ from typing import Callable
 
 from kdsl import ir
 from kdsl.diagnostics import Diagnostic, Severity
+from kdsl.emit.base import format_number
 from kdsl.runtime.interpreter import InterpretError, Interpreter, StepProgram
 from kdsl.runtime.planner import Plan, PlanningError, Step, solve
 from kdsl.runtime.simulator import FAULTS
@@ -196,18 +197,13 @@ class Monitor:
         counts: dict[str, int] = {}
         pending = list(faults)
         steps = list(plan.steps)
+        self.check(steps, len(out.steps))
         self._calibrate(steps, out)
         replans = 0
         while steps:
             step = steps.pop(0)
             action = self.interpreter.action(step, len(out.steps) + 1)
             binding = binding_of(action, step.args)
-            unmet = self.state.unmet(action, binding)
-            if unmet:
-                raise InterpretError(
-                    f"step {len(out.steps) + 1} {step.text()}: {_condition_text(unmet[0], binding)} does not hold",
-                    hint="the plan does not fit the scenario: plan it with kdsl plan, or check the plan file",
-                )
             counts[step.action] = counts.get(step.action, 0) + 1
             fault = next((f for f in pending if f.action == step.action and f.occurrence == counts[step.action]), None)
             if fault is not None:
@@ -239,6 +235,23 @@ class Monitor:
         out.goal_reached = out.stopped is None and self.state.satisfies(self.scenario.goal)
         out.program = self.interpreter.program(self.scenario.name)
         return out
+
+    def check(self, steps: list[Step], done: int = 0) -> None:
+        """Every step names an action and objects of the scenario, and its preconditions hold
+        in the state the steps before it lead to (InterpretError, KD503): nothing runs of a
+        plan that cannot run to its end."""
+        state = self.state
+        for i, step in enumerate(steps, start=done + 1):
+            action = self.interpreter.action(step, i)
+            binding = binding_of(action, step.args)
+            unmet = state.unmet(action, binding)
+            if unmet:
+                raise InterpretError(
+                    f"step {i} {step.text()}: its precondition {_condition_text(unmet[0], binding)} does not hold",
+                    hint="the plan does not fit the scenario: plan it with kdsl plan, or check the plan file",
+                    span=unmet[0].span,
+                )
+            state = state.apply(action, binding)
 
     # ------------------------------------------------------------------ observing
 
@@ -369,7 +382,17 @@ def _severity(mode: ir.FailureMode) -> int:
 def _condition_text(c: ir.Condition, binding: dict[str, str]) -> str:
     if isinstance(c, ir.Literal):
         return ("not " if c.negated else "") + fact_text((c.predicate, tuple(binding.get(a, a) for a in c.args)))
-    return f"the comparison {c.op} of {getattr(c.left, 'function', 'a value')}"
+    return f"{_expr_text(c.left, binding)} {c.op} {_expr_text(c.right, binding)}"
+
+
+def _expr_text(e: ir.Expr, binding: dict[str, str]) -> str:
+    if isinstance(e, ir.Number):
+        return format_number(e.value)
+    if isinstance(e, ir.FTerm):
+        return fact_text((e.function, tuple(binding.get(a, a) for a in e.args)))
+    if isinstance(e, ir.Neg):
+        return f"-{_expr_text(e.arg, binding)}"
+    return f"({_expr_text(e.left, binding)} {e.op} {_expr_text(e.right, binding)})"
 
 
 def replan_scenario(scenario: ir.Scenario, state: State, n: int) -> ir.Scenario:
