@@ -7,6 +7,8 @@ type names, quoting, statement flags and the few statements that have no common 
 
 from __future__ import annotations
 
+import re
+
 from dataclasses import dataclass
 from decimal import Decimal
 from typing import Mapping
@@ -61,8 +63,12 @@ class Dialect:
         return self.string(str(value))
 
 
+_CONTROL = re.compile("[\x00-\x1f\x7f-\x9f\u2028\u2029]")
+
+
 def _plain(text: str) -> bool:
-    return not any(ord(c) < 32 or 127 <= ord(c) < 160 or c in "\u2028\u2029" for c in text)
+    """No control characters or line separators (those are written as hex)."""
+    return _CONTROL.search(text) is None
 
 
 SQLITE = Dialect(
