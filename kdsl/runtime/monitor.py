@@ -143,6 +143,7 @@ class Execution:
     unreliable: dict[str, Disagreement] = field(default_factory=dict)
     unobservable: dict[str, str] = field(default_factory=dict)
     state: State | None = None
+    world: World | None = None  # the simulated world at the end
     goal_reached: bool = False
     stopped: Diagnostic | None = None
     program: str = ""
@@ -232,6 +233,7 @@ class Monitor:
             steps = list(new_plan.steps)
             self._calibrate(steps, out)
         out.state = self.state
+        out.world = self.world
         out.goal_reached = out.stopped is None and self.state.satisfies(self.scenario.goal)
         out.program = self.interpreter.program(self.scenario.name)
         return out
