@@ -251,3 +251,26 @@ def test_the_readers_give_the_same_findings_in_one_process_or_several(kitting: B
         seen.append(([d.to_json() for d in diags], {t: inv.to_json() for t, inv in inventories.items()}))
     assert seen[0] == seen[1]
     assert len([d for d in seen[0][0] if d["code"] == "KD303"]) == 2
+
+
+def test_a_pddl_comment_change_is_not_read_again(kitting: BuildResult, monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
+    """The PDDL readers skip comments: a documentation edit (a comment in PDDL) keeps their readings."""
+    import kdsl.consistency.read_pddl as read_pddl_module
+
+    monkeypatch.setenv("KDSL_CACHE_DIR", str(tmp_path))
+    pddl = {p: t for p, t in kitting.files.items() if p.startswith("pddl/")}
+    first = read_pddl(pddl)
+
+    def no_reading(*args, **kwargs):
+        raise AssertionError("read again")
+
+    for name in ("_domain", "_problem", "_unified_planning"):
+        monkeypatch.setattr(read_pddl_module, name, no_reading)
+    commented = dict(pddl)
+    commented["pddl/domain.pddl"] = commented["pddl/domain.pddl"].replace("; The Robot robot", "; Now the Robot robot", 1)
+    assert commented != pddl
+    assert read_pddl(commented).to_json() == first.to_json()
+    changed = dict(pddl)
+    changed["pddl/domain.pddl"] = changed["pddl/domain.pddl"].replace("(:action put-part", "(:action put-parts", 1)
+    with pytest.raises(AssertionError, match="read again"):
+        read_pddl(changed)

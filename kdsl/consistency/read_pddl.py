@@ -36,6 +36,19 @@ def read_pddl(files: dict[str, str]) -> Inventory:
     return combine(read_with_pddl(files), read_with_unified_planning(files))
 
 
+_COMMENT = re.compile(r";[^\n]*")
+
+
+def uncommented(text: str) -> str:
+    """The text a reading depends on: comments emptied, every line and column kept.
+
+    Both readers skip ``;`` comments, and their messages and positions never come from one, so
+    a reading of the text is a reading of this; it is the cache key, so that a model edit that
+    changes only documentation (PDDL comments) does not make the PDDL files be read again.
+    """
+    return _COMMENT.sub(";", text)
+
+
 def _problems(files: dict[str, str]) -> list[str]:
     return sorted(p for p in files if p.startswith(PROBLEM_PREFIX) and p.endswith(".pddl"))
 
@@ -45,10 +58,10 @@ def read_with_pddl(files: dict[str, str]) -> Inventory:
     inv = Inventory("pddl")
     domain = files.get(DOMAIN_FILE)
     if domain is not None:
-        inv.merge(cached("pddl-package:domain", _pddl_version(), [DOMAIN_FILE, domain], lambda: _domain(domain)))
+        inv.merge(cached("pddl-package:domain", _pddl_version(), [DOMAIN_FILE, uncommented(domain)], lambda: _domain(domain)))
     for rel in _problems(files):
         text = files[rel]
-        inv.merge(cached("pddl-package:problem", _pddl_version(), [rel, text], lambda: _problem(rel, text)))
+        inv.merge(cached("pddl-package:problem", _pddl_version(), [rel, uncommented(text)], lambda: _problem(rel, text)))
     return inv
 
 
@@ -60,7 +73,7 @@ def read_with_unified_planning(files: dict[str, str]) -> Inventory:
         return inv
     for rel in _problems(files) or [None]:
         text = files[rel] if rel else None
-        unit = [DOMAIN_FILE, domain] + ([rel, text] if rel and text is not None else [])
+        unit = [DOMAIN_FILE, uncommented(domain)] + ([rel, uncommented(text)] if rel and text is not None else [])
         inv.merge(cached("unified-planning:problem", _up_version(), unit, lambda: _unified_planning(domain, rel, text)))
     return inv
 
@@ -128,6 +141,7 @@ def _action_at(text: str, line: int | None) -> str | None:
     if line is None:
         return None
     found = None
+    text = uncommented(text)  # same lines, no action heads in comments
     for m in _ACTION_HEAD.finditer(text):
         if text.count("\n", 0, m.start()) + 1 > line:
             break
