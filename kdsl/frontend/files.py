@@ -185,20 +185,26 @@ def name_nested_instances(scenario: ir.Scenario) -> ir.Scenario:
     deriving them from the path keeps them stable and the same for both front ends.
     """
 
+    # Nodes are copied only where something changes: most of a world is leaf values.
     def fix_value(v: ir.Value, base: str) -> ir.Value:
         if isinstance(v, ir.Instance):
             return fix_instance(v, base)
         if isinstance(v, ir.ListValue):
-            return v.model_copy(
-                update={"items": tuple(fix_value(x, f"{base}_{i}") for i, x in enumerate(v.items, start=1))}
-            )
+            items = tuple(fix_value(x, f"{base}_{i}") for i, x in enumerate(v.items, start=1))
+            same = all(a is b for a, b in zip(items, v.items))
+            return v if same else v.model_copy(update={"items": items})
         return v
+
+    def fix_slot(s: ir.Slot, owner: str) -> ir.Slot:
+        value = fix_value(s.value, f"{owner}_{s.attribute}")
+        return s if value is s.value else s.model_copy(update={"value": value})
 
     def fix_instance(inst: ir.Instance, default: str) -> ir.Instance:
         name = inst.name or default
-        slots = tuple(
-            s.model_copy(update={"value": fix_value(s.value, f"{name}_{s.attribute}")}) for s in merge_repeated(inst.slots)
-        )
+        merged = merge_repeated(inst.slots)
+        slots = tuple(fix_slot(s, name) for s in merged)
+        if name == inst.name and len(slots) == len(inst.slots) and all(a is b for a, b in zip(slots, inst.slots)):
+            return inst
         return inst.model_copy(update={"name": name, "slots": slots})
 
     world = tuple(fix_instance(i, i.name) for i in scenario.world)
