@@ -11,32 +11,24 @@ whose definition disagrees with the expected state anywhere in that trial is rep
 at the predicate, with the relations that decide it) and not used for monitoring. A
 predicate that the trial never observes (its things have no shape, say) is reported too.
 
-*Diagnosis (FMEA).* When an observed predicate differs from the expected state, the step's
-action failed. Each of the action's failure modes names the literals it is ``detected by``,
-with their polarity (``not robot-empty``); a detector is bound to the arguments of the
-action's own precondition or effect on that predicate, and is *confirmed* (observed with that
-polarity), *contradicted* (observed with the other) or *unobserved*. The failure modes that no
-observation contradicts are the candidates, ranked by confirmed detectors, then occurrence,
-then severity; the first is the diagnosis.
-
-*Contingency.* ``replan``: the observed state is the state before the step with the action's
-literal effects applied — not its numeric effects, which count what the action achieved —
-then corrected by every observation and by the diagnosed failure mode's detectors; the PDDL
-target writes a problem from it, the planner solves it, and execution continues with the new
-plan. A failure that no failure mode explains, a contingency kdsl cannot carry out, or a
-replanning that fails stops the run (KD505).
+*Diagnosis and contingency.* When an observed predicate differs from the expected state, the
+step's action failed; the action's failure modes (FMEA) are matched against the observations
+(``kdsl.runtime.fmea``). ``replan``: the PDDL target writes a problem whose init is the
+observed state, the planner solves it, and execution continues with the new plan (which is
+checked and calibrated like the first). A failure that no failure mode explains, a
+contingency kdsl cannot carry out, too many replans, or a replanning that fails stops the run
+(KD505); the program then holds the steps that ran.
 """
 
 from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
-from decimal import Decimal
 from typing import Callable
 
 from kdsl import ir
 from kdsl.diagnostics import Diagnostic, Severity
-from kdsl.emit.base import format_number
+from kdsl.runtime.fmea import Disagreement, Failure, condition_text, diagnose, observed_state
 from kdsl.runtime.interpreter import InterpretError, Interpreter, StepProgram
 from kdsl.runtime.planner import Plan, PlanningError, Step, solve
 from kdsl.runtime.simulator import FAULTS
@@ -83,57 +75,6 @@ class Fault:
 # ------------------------------------------------------------------ results
 
 
-@dataclass(frozen=True)
-class Disagreement:
-    fact: Fact
-    expected: bool
-    observed: bool
-    why: str
-    step: int = 0  # the step after which it was seen; 0: the initial world
-    step_text: str = ""
-
-    def short(self) -> str:
-        return f"{fact_text(self.fact)} expected {_tf(self.expected)}, observed {_tf(self.observed)}"
-
-    def text(self) -> str:
-        where = "in the initial world" if self.step == 0 else f"after step {self.step} {self.step_text}"
-        return (
-            f"{fact_text(self.fact)} is {_tf(self.expected)} in the plan's state {where}, "
-            f"but its definition is {_tf(self.observed)}: {self.why}"
-        )
-
-
-@dataclass(frozen=True)
-class Detector:
-    fact: Fact
-    negated: bool
-    status: str  # confirmed | contradicted | unobserved
-    bound: bool = True  # False: the action has no literal of the predicate to take arguments from
-
-    def text(self) -> str:
-        return ("not " if self.negated else "") + fact_text(self.fact)
-
-
-@dataclass(frozen=True)
-class Candidate:
-    mode: ir.FailureMode
-    detectors: tuple[Detector, ...]
-
-    @property
-    def confirmed(self) -> int:
-        return sum(d.status == "confirmed" for d in self.detectors)
-
-
-@dataclass
-class Failure:
-    step: int
-    step_text: str
-    discrepancies: list[Disagreement]
-    candidates: list[Candidate]
-    diagnosis: Candidate | None
-    recovery: str = ""  # what was done
-
-
 @dataclass
 class Execution:
     scenario: str
@@ -147,6 +88,7 @@ class Execution:
     goal_reached: bool = False
     stopped: Diagnostic | None = None
     program: str = ""
+    unused_faults: list[str] = field(default_factory=list)  # faults whose action did not run that often
 
     def warnings(self, model: ir.Model) -> list[Diagnostic]:
         spans = {p.name: p.span for p in reversed(model.predicates)}
@@ -159,14 +101,6 @@ class Execution:
                 hint="the monitor does not use this predicate; check the definition against the scenario's geometry",
             ))  # fmt: skip
         return out
-
-
-def fact_text(f: Fact) -> str:
-    return f"{f[0]}({', '.join(f[1])})"
-
-
-def _tf(v: bool) -> str:
-    return "true" if v else "false"
 
 
 # ------------------------------------------------------------------ the monitor
@@ -234,6 +168,7 @@ class Monitor:
             self._calibrate(steps, out)
         out.state = self.state
         out.world = self.world
+        out.unused_faults = [f.text() for f in pending]
         out.goal_reached = out.stopped is None and self.state.satisfies(self.scenario.goal)
         out.program = self.interpreter.program(self.scenario.name)
         return out
@@ -249,7 +184,7 @@ class Monitor:
             unmet = state.unmet(action, binding)
             if unmet:
                 raise InterpretError(
-                    f"step {i} {step.text()}: its precondition {_condition_text(unmet[0], binding)} does not hold",
+                    f"step {i} {step.text()}: its precondition {condition_text(unmet[0], binding)} does not hold",
                     hint="the plan does not fit the scenario: plan it with kdsl plan, or check the plan file",
                     span=unmet[0].span,
                 )
@@ -303,33 +238,11 @@ class Monitor:
             if value is not None and value != (fact in expected.facts)
         ]
 
-    # ------------------------------------------------------------------ FMEA
+    # ------------------------------------------------------------------ FMEA and contingencies
 
     def _diagnose(self, done: StepProgram, action: ir.Action, binding: dict[str, str], found: list[Disagreement]) -> Failure:
         ev = Evaluator(self.model, self.world)
-        candidates = []
-        for mode in action.failures:
-            detectors = tuple(self._detector(ev, action, binding, d) for d in mode.detected_by)
-            if not any(d.status == "contradicted" for d in detectors):
-                candidates.append(Candidate(mode, detectors))
-        candidates.sort(key=lambda c: (-c.confirmed, -(c.mode.occurrence or Decimal(0)), -_severity(c.mode)))
-        return Failure(done.number, done.step.text(), found, candidates, candidates[0] if candidates else None)
-
-    def _detector(self, ev: Evaluator, action: ir.Action, binding, d: ir.Detector) -> Detector:  # type: ignore[no-untyped-def]
-        literal = next(
-            (c for c in (*action.preconditions, *action.effects) if isinstance(c, ir.Literal) and c.predicate == d.predicate),
-            None,
-        )
-        args = tuple(binding.get(a, a) for a in literal.args) if literal is not None else ()
-        fact = (d.predicate, args)
-        if literal is None:
-            return Detector(fact, d.negated, "unobserved", bound=False)
-        if d.predicate in self.unreliable:
-            return Detector(fact, d.negated, "unobserved")
-        value = ev.predicate(d.predicate, args)
-        if value is None:
-            return Detector(fact, d.negated, "unobserved")
-        return Detector(fact, d.negated, "confirmed" if value != d.negated else "contradicted")
+        return diagnose(action, binding, found, ev, self.unreliable, done.number, done.step.text())
 
     def _recover(self, failure: Failure, before: State, action: ir.Action, binding, replans: int) -> Diagnostic | None:  # type: ignore[no-untyped-def]
         where = f"step {failure.step} {failure.step_text}"
@@ -357,16 +270,9 @@ class Monitor:
         return None
 
     def _observed_state(self, before: State, action: ir.Action, binding, failure: Failure) -> State:  # type: ignore[no-untyped-def]
-        state = before.apply(action, binding, numeric=False)
         _, obs = self._observe(self.world, self.facts, self.unreliable)
-        true = {f for f, v in obs.items() if v is True}
-        false = {f for f, v in obs.items() if v is False}
         assert failure.diagnosis is not None
-        for det in failure.diagnosis.detectors:
-            if det.bound:
-                (false if det.negated else true).add(det.fact)
-                (true if det.negated else false).discard(det.fact)
-        return state.with_facts(true, false)
+        return observed_state(before.apply(action, binding, numeric=False), obs, failure.diagnosis)
 
     def _replan(self, n: int, failure: Failure) -> Plan | Diagnostic:
         scenario = replan_scenario(self.scenario, self.state, n)
@@ -375,26 +281,6 @@ class Monitor:
         except PlanningError as e:
             failure.recovery = "stopped: replanning failed"
             return Diagnostic("KD505", f"step {failure.step} failed and replanning from the observed state failed: {e.message}", hint=e.hint)
-
-
-def _severity(mode: ir.FailureMode) -> int:
-    return max((e.severity for e in mode.effects), default=0)
-
-
-def _condition_text(c: ir.Condition, binding: dict[str, str]) -> str:
-    if isinstance(c, ir.Literal):
-        return ("not " if c.negated else "") + fact_text((c.predicate, tuple(binding.get(a, a) for a in c.args)))
-    return f"{_expr_text(c.left, binding)} {c.op} {_expr_text(c.right, binding)}"
-
-
-def _expr_text(e: ir.Expr, binding: dict[str, str]) -> str:
-    if isinstance(e, ir.Number):
-        return format_number(e.value)
-    if isinstance(e, ir.FTerm):
-        return fact_text((e.function, tuple(binding.get(a, a) for a in e.args)))
-    if isinstance(e, ir.Neg):
-        return f"-{_expr_text(e.arg, binding)}"
-    return f"({_expr_text(e.left, binding)} {e.op} {_expr_text(e.right, binding)})"
 
 
 def replan_scenario(scenario: ir.Scenario, state: State, n: int) -> ir.Scenario:

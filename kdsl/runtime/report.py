@@ -7,14 +7,16 @@ deterministic: the same model, scenario and faults give the same bytes.
 
 from __future__ import annotations
 
-from kdsl.runtime.monitor import Execution, Failure
+from kdsl.emit.base import format_number
+from kdsl.runtime.fmea import Failure
+from kdsl.runtime.monitor import Execution
 
 
 def _failure_lines(f: Failure) -> list[str]:
     lines = [f"      FAILED: {d.short()}" for d in f.discrepancies]
     for c in f.candidates:
         mark = "diagnosis" if c is f.diagnosis else "also possible"
-        occurrence = f", occurrence {c.mode.occurrence:f}%".replace(".0%", "%") if c.mode.occurrence is not None else ""
+        occurrence = f", occurrence {format_number(c.mode.occurrence)}%" if c.mode.occurrence is not None else ""
         lines.append(f'      {mark}: "{c.mode.description}"{occurrence}, contingency {c.mode.contingency or "none"}')
         for d in c.detectors:
             lines.append(f"        detected by {d.text()}: {d.status}")
@@ -28,6 +30,8 @@ def execution_log(ex: Execution) -> str:
     lines = [f"scenario {ex.scenario}: plan of {len(first.steps) if first else 0} steps ({first.planner if first else '-'})"]
     for name, why in sorted(ex.unobservable.items()):
         lines.append(f"  not observable: {name} ({why})")
+    for f in ex.unused_faults:
+        lines.append(f"  fault {f} did not happen: the action does not run that often")
     failures = {f.step: f for f in ex.failures}
     for s in ex.steps:
         events = "; ".join(s.run.events)
@@ -66,6 +70,7 @@ def execution_json(ex: Execution) -> dict:
         "steps": [{"number": s.number, "step": s.step.text(), "events": s.run.events} for s in ex.steps],
         "failures": failures,
         "unobservable": dict(sorted(ex.unobservable.items())),
+        "unused_faults": list(ex.unused_faults),
         "goal_reached": ex.goal_reached,
         "commands": ex.program.count("<MiddleCommand"),
     }

@@ -25,7 +25,7 @@ from typing import Iterable
 import numpy as np
 
 from kdsl import ir
-from kdsl.prelude import AXES, BUILTIN_RELATIONS, RCC8
+from kdsl.prelude import AXES, BUILTIN_RELATIONS
 from kdsl.runtime import rcc8
 from kdsl.runtime.world import World
 
@@ -234,6 +234,3 @@ def observe(model: ir.Model, world: World, facts: list[Fact] | None = None) -> d
     """The value of each grounding on the world (all of them when ``facts`` is None)."""
     ev = Evaluator(model, world)
     return {f: ev.predicate(*f) for f in (facts if facts is not None else groundings(model, world))}
-
-
-__all__ = ["Evaluator", "Fact", "RCC8", "Snapshot", "Truth", "groundings", "observe"]
