@@ -19,7 +19,8 @@ from kdsl.build import BuildResult, compile_model
 from kdsl.consistency import cache
 from kdsl.consistency.artifacts import check_artifacts
 from kdsl.consistency.read_owl import read_owl
-from kdsl.consistency.read_pddl import _parse_up, read_pddl
+from kdsl.consistency.read_pddl import read_pddl
+from kdsl.consistency.read_up import parse_up
 from kdsl.consistency.read_sql import read_sql, statements
 from kdsl.consistency.read_xsd import read_xsd
 from kdsl.consistency.worlds import instances
@@ -170,7 +171,7 @@ def test_unified_planning_reads_the_same_with_the_fast_environment(kitting: Buil
 
     domain = kitting.files["pddl/domain.pddl"]
     problem = kitting.files["pddl/problem-a4b4c2.pddl"]
-    fast = _parse_up(domain, problem)
+    fast = parse_up(domain, problem)
     ordinary = PDDLReader().parse_problem_string(domain, problem)
     assert str(fast) == str(ordinary)
 
@@ -256,6 +257,7 @@ def test_the_readers_give_the_same_findings_in_one_process_or_several(kitting: B
 def test_a_pddl_comment_change_is_not_read_again(kitting: BuildResult, monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
     """The PDDL readers skip comments: a documentation edit (a comment in PDDL) keeps their readings."""
     import kdsl.consistency.read_pddl as read_pddl_module
+    import kdsl.consistency.read_up as read_up_module
 
     monkeypatch.setenv("KDSL_CACHE_DIR", str(tmp_path))
     pddl = {p: t for p, t in kitting.files.items() if p.startswith("pddl/")}
@@ -264,8 +266,8 @@ def test_a_pddl_comment_change_is_not_read_again(kitting: BuildResult, monkeypat
     def no_reading(*args, **kwargs):
         raise AssertionError("read again")
 
-    for name in ("_domain", "_problem", "_unified_planning"):
-        monkeypatch.setattr(read_pddl_module, name, no_reading)
+    for module, name in ((read_pddl_module, "_domain"), (read_pddl_module, "_problem"), (read_up_module, "_unified_planning")):
+        monkeypatch.setattr(module, name, no_reading)
     commented = dict(pddl)
     commented["pddl/domain.pddl"] = commented["pddl/domain.pddl"].replace("; The Robot robot", "; Now the Robot robot", 1)
     assert commented != pddl

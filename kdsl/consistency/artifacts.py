@@ -109,7 +109,8 @@ def check_artifacts(
 def _parts(target: str, read: Reader, reason: bool) -> dict[str, Reader]:
     """The jobs that read one target: most are one; PDDL's two readers are two."""
     if target == "pddl":
-        from kdsl.consistency.read_pddl import read_with_pddl, read_with_unified_planning
+        from kdsl.consistency.read_pddl import read_with_pddl
+        from kdsl.consistency.read_up import read_with_unified_planning
 
         return {"pddl": read_with_pddl, UP: read_with_unified_planning}
     if target == "owl" and reason:

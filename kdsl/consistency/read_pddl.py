@@ -1,17 +1,12 @@
-"""Consistency stage, PDDL reader: ``pddl/*.pddl`` read back by the ``pddl`` package and unified-planning.
+"""Consistency stage, PDDL reader: ``pddl/*.pddl`` read back by the ``pddl`` package (and unified-planning).
 
 The ``pddl`` package (a lark grammar of PDDL 3.1) gives the inventory: the domain's types,
 predicates, functions and actions with their arities, each problem's name and objects. It
 keeps the case of names, as kdsl writes them. unified-planning's ``PDDLReader`` reads every
 problem with the domain, the way the planner will; it lower-cases everything, so its names
 are compared with the first reader's without case. A file either reader refuses is a failure
-with the reader's own message and the line it gives.
-
-Speed: unified-planning's ``Environment`` imports its engine factory (ConfigSpace, scipy:
-about a second), which reading PDDL never uses; the reader here gets an environment without
-it (the same objects ``Environment.__init__`` makes, less the factory) and falls back to the
-ordinary one if that recipe ever stops working. The domain is parsed once per process and
-reused for every problem.
+with the reader's own message and the line it gives. unified-planning's part is
+kdsl/consistency/read_up.py; the two parts run side by side and are combined here.
 """
 
 from __future__ import annotations
@@ -33,6 +28,8 @@ _ACTION_HEAD = re.compile(r"\(:action\s+(\S+)", re.IGNORECASE)
 
 def read_pddl(files: dict[str, str]) -> Inventory:
     """The PDDL target's inventory from its files (``files``: relative path → text)."""
+    from kdsl.consistency.read_up import read_with_unified_planning
+
     return combine(read_with_pddl(files), read_with_unified_planning(files))
 
 
@@ -49,7 +46,7 @@ def uncommented(text: str) -> str:
     return _COMMENT.sub(";", text)
 
 
-def _problems(files: dict[str, str]) -> list[str]:
+def problems_of(files: dict[str, str]) -> list[str]:
     return sorted(p for p in files if p.startswith(PROBLEM_PREFIX) and p.endswith(".pddl"))
 
 
@@ -59,22 +56,9 @@ def read_with_pddl(files: dict[str, str]) -> Inventory:
     domain = files.get(DOMAIN_FILE)
     if domain is not None:
         inv.merge(cached("pddl-package:domain", _pddl_version(), [DOMAIN_FILE, uncommented(domain)], lambda: _domain(domain)))
-    for rel in _problems(files):
+    for rel in problems_of(files):
         text = files[rel]
         inv.merge(cached("pddl-package:problem", _pddl_version(), [rel, uncommented(text)], lambda: _problem(rel, text)))
-    return inv
-
-
-def read_with_unified_planning(files: dict[str, str]) -> Inventory:
-    """unified-planning's reading of each problem with the domain (the domain alone if there is none)."""
-    inv = Inventory("pddl")
-    domain = files.get(DOMAIN_FILE)
-    if domain is None:
-        return inv
-    for rel in _problems(files) or [None]:
-        text = files[rel] if rel else None
-        unit = [DOMAIN_FILE, uncommented(domain)] + ([rel, uncommented(text)] if rel and text is not None else [])
-        inv.merge(cached("unified-planning:problem", _up_version(), unit, lambda: _unified_planning(domain, rel, text)))
     return inv
 
 
@@ -118,7 +102,7 @@ def _keeping_tracebacklimit(fn: Callable[[], Any]) -> Any:
             del sys.tracebacklimit
 
 
-def _message(e: Exception) -> str:
+def message_of(e: Exception) -> str:
     """The reader's message on one line (lark's list of expected tokens kept, its token history not)."""
     lines = []
     for line in str(e).splitlines():
@@ -131,12 +115,12 @@ def _message(e: Exception) -> str:
     return text if len(text) <= 240 else text[:237] + "..."
 
 
-def _where(e: Exception) -> tuple[int | None, int | None]:
+def position_of(e: Exception) -> tuple[int | None, int | None]:
     line, column = getattr(e, "line", None), getattr(e, "column", None)
     return (line if isinstance(line, int) and line > 0 else None, column if isinstance(column, int) and column > 0 else None)
 
 
-def _action_at(text: str, line: int | None) -> str | None:
+def action_at(text: str, line: int | None) -> str | None:
     """The action whose text holds ``line`` (the last ``(:action n`` before it)."""
     if line is None:
         return None
@@ -161,9 +145,9 @@ def _domain(text: str) -> Inventory:
     try:
         d = _keeping_tracebacklimit(lambda: DomainParser()(text))
     except Exception as e:  # lark and pddl raise many kinds; each means "does not reload"
-        line, column = _where(e)
-        action = _action_at(text, line)
-        inv.fail(Failure(DOMAIN_FILE, _message(e), "pddl", line, column, (ACTION, action) if action else None))
+        line, column = position_of(e)
+        action = action_at(text, line)
+        inv.fail(Failure(DOMAIN_FILE, message_of(e), "pddl", line, column, (ACTION, action) if action else None))
         return inv
     inv.add(DOMAIN, str.__str__(d.name), None, DOMAIN_FILE)
     for name, parent in d.types.items():
@@ -184,130 +168,13 @@ def _problem(rel: str, text: str) -> Inventory:
     try:
         p = _keeping_tracebacklimit(lambda: ProblemParser()(text))
     except Exception as e:
-        line, column = _where(e)
-        inv.fail(Failure(rel, _message(e), "pddl", line, column))
+        line, column = position_of(e)
+        inv.fail(Failure(rel, message_of(e), "pddl", line, column))
         return inv
     name = str.__str__(p.name)
     inv.add(SCENARIO, name, {"file": rel, "domain": str.__str__(p.domain_name)}, rel)
     for o in p.objects:
         inv.add(OBJECT, f"{name}/{str.__str__(o.name)}", _tags(o), rel)
-    return inv
-
-
-# ------------------------------------------------------------------ unified-planning
-
-
-def _up_version() -> str:
-    from importlib.metadata import version
-
-    return version("unified-planning")
-
-
-_READERS: dict[str, tuple[Any, str, Any]] = {}  # domain text → (reader, lowered, parsed), per process
-
-
-def _reader_environment() -> Any:
-    """An ``Environment`` without the engine factory, which reading never uses (see above)."""
-    import unified_planning.model
-    import unified_planning.model.type_manager
-    import unified_planning.model.walkers
-    from unified_planning.environment import Environment
-
-    env = Environment.__new__(Environment)
-    env._type_manager = unified_planning.model.type_manager.TypeManager()
-    env._factory = None
-    env._tc = unified_planning.model.walkers.TypeChecker(env)
-    env._expression_manager = unified_planning.model.ExpressionManager(env)
-    env._free_vars_oracle = unified_planning.model.FreeVarsOracle()
-    env._simplifier = unified_planning.model.walkers.Simplifier(env)
-    env._substituter = unified_planning.model.walkers.Substituter(env)
-    env._free_vars_extractor = unified_planning.model.walkers.FreeVarsExtractor()
-    env._names_extractor = unified_planning.model.walkers.NamesExtractor()
-    env._credits_stream = None
-    env._error_used_name = True
-    return env
-
-
-def _new_reader() -> Any:
-    from unified_planning.io.pddl_reader import PDDLReader
-
-    try:
-        return PDDLReader(_reader_environment())
-    except Exception:  # another unified-planning version: the ordinary, slower environment
-        return PDDLReader()
-
-
-class _DomainError(Exception):
-    """unified-planning refused the domain itself (raised while reading a problem with it)."""
-
-    def __init__(self, cause: Exception) -> None:
-        super().__init__(str(cause))
-        self.cause = cause
-
-
-def _up_domain(domain: str) -> tuple[Any, str, Any]:
-    """(reader, lowered text, parsed domain), once per process; the domain is also built alone,
-    so that an error in it is told apart from an error in a problem."""
-    from unified_planning.io import pddl_reader as up_reader
-
-    if domain not in _READERS:
-        reader = _new_reader()
-        lowered = domain.replace("\t", " ").lower()
-        _READERS.clear()  # one domain at a time: a check reads one model
-        try:
-            parsed = up_reader.parse_string(reader._pp_domain, lowered, parse_all=True)
-            reader._parse_problem(parsed, lowered, None, None)
-        except Exception as e:
-            _READERS[domain] = (None, lowered, e)
-        else:
-            _READERS[domain] = (reader, lowered, parsed)
-    reader, lowered, parsed = _READERS[domain]
-    if reader is None:
-        raise _DomainError(parsed)
-    return reader, lowered, parsed
-
-
-def _parse_up(domain: str, problem: str | None) -> Any:
-    """unified-planning's Problem for domain + problem, the domain parsed once per process."""
-    from unified_planning.io import pddl_reader as up_reader
-
-    if not (hasattr(up_reader, "parse_string") and hasattr(up_reader.PDDLReader, "_parse_problem")):
-        try:  # another unified-planning version: its public reader, domain parsed each time
-            _new_reader().parse_problem_string(domain, None)
-        except Exception as e:
-            raise _DomainError(e) from e
-        return _new_reader().parse_problem_string(domain, problem)
-    reader, lowered, parsed = _up_domain(domain)
-    if problem is None:
-        return reader._parse_problem(parsed, lowered, None, None)
-    problem_lowered = problem.replace("\t", " ").lower()
-    problem_res = up_reader.parse_string(reader._pp_problem, problem_lowered, parse_all=True)
-    return reader._parse_problem(parsed, lowered, problem_res, problem_lowered)
-
-
-def _unified_planning(domain: str, rel: str | None, problem: str | None) -> Inventory:
-    inv = Inventory("pddl")
-    try:
-        up_problem = _parse_up(domain, problem)
-    except Exception as e:
-        in_domain = isinstance(e, _DomainError)
-        cause = e.cause if isinstance(e, _DomainError) else e
-        line, column = _where(cause)
-        message = _message(cause)
-        m = re.search(r"line:?\s*(\d+)", message, re.IGNORECASE)
-        if line is None and m:
-            line = int(m.group(1))
-        file = DOMAIN_FILE if in_domain or rel is None else rel
-        action = _action_at(domain, line) if file == DOMAIN_FILE else None
-        inv.fail(Failure(file, message, "unified-planning", line, column, (ACTION, action) if action else None))
-        return inv
-    for a in up_problem.actions:
-        inv.add(UP_ACTION, a.name)
-    for f in up_problem.fluents:
-        inv.add(UP_FLUENT, f.name)
-    if rel is not None:
-        for o in up_problem.all_objects:
-            inv.add(UP_OBJECT, f"{rel}/{o.name}")
     return inv
 
 
