@@ -127,11 +127,8 @@ def _check_cycles(ctx: Context) -> None:
     for c in classes.values():
         if c.name in reported:
             continue
-        chain = [c.name]
-        cur = c
-        while cur.parent is not None and cur.parent in classes and cur.parent not in chain:
-            chain.append(cur.parent)
-            cur = classes[cur.parent]
+        chain = ctx.sym.index.ancestors(c.name)
+        cur = classes[chain[-1]]
         if cur.parent is None or cur.parent not in chain:
             continue
         cycle = chain[chain.index(cur.parent):]
@@ -151,9 +148,8 @@ def _check_cycles(ctx: Context) -> None:
 
 
 def _check_attributes(ctx: Context, c: ir.Class) -> None:
-    inherited = {}
-    if c.parent is not None and c.parent in ctx.sym.classes and c.parent != c.name:
-        inherited = ctx.sym.attributes(c.parent)
+    parent = ctx.sym.index.parent(c.name)
+    inherited = ctx.sym.attributes(parent) if parent is not None else {}
     own: dict[str, ir.Attribute] = {}
     for a in c.attributes:
         if a.name == "Name":

@@ -14,6 +14,7 @@ from typing import Iterable
 
 from kdsl import ir
 from kdsl.check.context import Context, where
+from kdsl.lower.classes import ClassIndex
 from kdsl.prelude import BUILTIN_RELATIONS, SIMPLE_TYPES
 
 _KIND = {
@@ -59,6 +60,8 @@ class Symbols:
         self.actions: dict[str, ir.Action] = {}
         self.scenarios: dict[str, ir.Scenario] = {}
         self.usecases: dict[str, ir.UseCase] = {}
+        # the class model over these tables, which build_symbols fills before any rule asks
+        self.index = ClassIndex(model, self.classes, self.types)
         self._attrs: dict[str, dict[str, tuple[ir.Attribute, str]]] = {}
 
     # ------------------------------------------------------------ types
@@ -86,15 +89,14 @@ class Symbols:
         return list(SIMPLE_TYPES) + list(self.types) + list(self.classes)
 
     def ancestors(self, name: str) -> list[str]:
-        """The parent chain of a class, nearest first; stops at an unknown name or a cycle."""
-        out: list[str] = []
-        seen = {name}
-        cls = self.classes.get(name)
-        while cls is not None and cls.parent is not None and cls.parent not in seen:
-            out.append(cls.parent)
-            seen.add(cls.parent)
-            cls = self.classes.get(cls.parent)
-        return out
+        """The parent chain of a class, nearest first; stops at a cycle, or after the first
+        parent that is no class of the model (kept: the class still fits where that name is
+        expected, so one unknown parent is reported once, as unknown)."""
+        chain = self.index.ancestors(name)[1:]
+        last = self.classes.get(chain[-1] if chain else name)
+        if last is not None and last.parent is not None and last.parent not in self.classes:
+            chain.append(last.parent)
+        return chain
 
     def conforms(self, sub: str, sup: str) -> bool:
         """A ``sub`` is accepted where a ``sup`` is expected: the same class or a subclass."""
@@ -106,12 +108,8 @@ class Symbols:
         if cached is not None:
             return cached
         out: dict[str, tuple[ir.Attribute, str]] = {}
-        for owner in reversed([cls] + self.ancestors(cls)):
-            c = self.classes.get(owner)
-            if c is None:
-                continue
-            for a in c.attributes:
-                out.setdefault(a.name, (a, owner))
+        for owner, a in self.index.attributes(cls):
+            out.setdefault(a.name, (a, owner))
         self._attrs[cls] = out
         return out
 

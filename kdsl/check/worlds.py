@@ -111,7 +111,7 @@ class _World:
             return
         cls = sym.classes[inst.cls]
         if cls.abstract:
-            concrete = [c for c in sym.classes if sym.conforms(c, inst.cls) and not sym.classes[c].abstract]
+            concrete = sym.index.concrete_below(inst.cls)
             ctx.error(
                 "KD112",
                 f"'{inst.name}' is an instance of the abstract class '{inst.cls}'",
@@ -337,7 +337,7 @@ def _is_datetime(text: str) -> bool:
 
 def _fitting(sym, cls: str) -> str | None:
     """'a PhysicalLocation is one of: PoseLocationIn, ...' — the concrete classes that fit."""
-    fits = [c for c in sym.classes if sym.conforms(c, cls) and not sym.classes[c].abstract]
+    fits = sym.index.concrete_below(cls)
     if fits == [cls] or not fits:
         return None
     shown = ", ".join(fits[:6]) + (", ..." if len(fits) > 6 else "")

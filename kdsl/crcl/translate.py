@@ -32,6 +32,7 @@ from kdsl.crcl.template import (
 )
 from kdsl.crcl.vocabulary import DERIVED, ArgSpec, Signature, signatures
 from kdsl.diagnostics import Diagnostics, did_you_mean
+from kdsl.lower.classes import ClassIndex
 
 # A class can have a pose if it or an ancestor has this attribute (SolidObject in the kitting
 # model, after NIST's kitting schema, where every SolidObject has a PrimaryLocation).
@@ -46,29 +47,17 @@ class ActionContext:
     """What the checks of one action need: its parameters and the model's classes."""
 
     action: ir.Action
-    classes: dict[str, ir.Class]
+    classes: ClassIndex
     params: dict[str, str] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         self.params = {p.name: p.type for p in self.action.params}
 
-    def lineage(self, class_name: str) -> list[ir.Class] | None:
-        """The class and its ancestors, nearest first; None if it is not a class of the model."""
-        out, seen = [], set()
-        c = self.classes.get(class_name)
-        if c is None:
-            return None
-        while c is not None and c.name not in seen:
-            seen.add(c.name)
-            out.append(c)
-            c = self.classes.get(c.parent) if c.parent else None
-        return out
-
     def has_attribute(self, class_name: str, attribute: str) -> bool | None:
-        line = self.lineage(class_name)
-        if line is None:
+        """Whether the class or an ancestor has the attribute; None if it is not a class of the model."""
+        if not self.classes.is_class(class_name):
             return None
-        return any(a.name == attribute for c in line for a in c.attributes)
+        return self.classes.declaration(class_name, attribute) is not None
 
 
 # XML 1.0 Char (§2.2). A token value is a word: valid as xs:token and as NMTOKEN (XML §2.3),
@@ -489,7 +478,8 @@ def _value_text(v: ir.Value) -> str:
 
 def translate_action(action: ir.Action, model: ir.Model, diags: Diagnostics) -> list[CommandTemplate]:
     """The command templates of ``action``, one per valid robot command; problems go to ``diags``."""
-    ctx = ActionContext(action, {c.name: c for c in model.classes})
+    # a class defined twice (KD102) resolves to its last definition here, not its first
+    ctx = ActionContext(action, ClassIndex(model, classes={c.name: c for c in model.classes}))
     out = []
     for step, cmd in enumerate(action.commands, start=1):
         t = _Translator(ctx, diags)

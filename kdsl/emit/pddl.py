@@ -27,6 +27,7 @@ from kdsl import ir
 from kdsl.diagnostics import Diagnostics
 from kdsl.emit.base import Emitter, format_number, register
 from kdsl.lower import features
+from kdsl.lower.classes import by_name
 from kdsl.lower.pddl_names import ACTION, DOMAIN, OBJECT, PROBLEM, SYMBOL, TYPE, VARIABLE, Namer, Renaming
 
 COMMENT_WIDTH = 96  # documentation comments are wrapped at this width
@@ -143,7 +144,7 @@ def init_value(c: ir.Comparison) -> tuple[ir.FTerm, ir.Number] | None:
 def lower(model: ir.Model) -> Lowered:
     """Final names, order and text of every PDDL element; robust to a model with errors."""
     names = Namer()
-    classes = {c.name: c for c in reversed(model.classes)}  # the first definition wins
+    classes = by_name(model.classes)
 
     def symbol(name: str) -> str:
         return names.name(SYMBOL, name)

@@ -177,18 +177,12 @@ def _check_value(xm: XmlModel, inst: ir.Instance, a: ir.Attribute, v: ir.Value, 
 
 
 def _enum_values(xm: XmlModel, name: str) -> tuple[str, ...]:
-    while name in xm.types and not xm.types[name].is_enum:
-        name = xm.types[name].base
-    return xm.types[name].values if name in xm.types else ()
+    return next((t.values for t in xm.type_chain(name) if t.is_enum), ())
 
 
 def _check_number(xm: XmlModel, type_: str, value: Decimal, where: str, span, diags: Diagnostics) -> None:
-    bounds: list[ir.Bound] = []
-    name, seen = type_, set()
-    while name in xm.types and name not in seen:
-        seen.add(name)
-        bounds.extend(xm.types[name].bounds)
-        name = xm.types[name].base
+    bounds = [b for t in xm.type_chain(type_) for b in t.bounds]
+    name = xm.rests_on(type_)
     if name in _INTEGERS:
         if value != value.to_integral_value():
             diags.error("KD116", f"{where} is a whole number ({type_}), not {value}", span)

@@ -145,7 +145,7 @@ class XmlImporter:
         return cls
 
     def _concrete_hint(self, cls: str) -> str | None:
-        concrete = [type_name(c) for c in self.xm.subclasses(cls) if not self.xm.classes[c].abstract]
+        concrete = [type_name(c) for c in self.xm.concrete_below(cls)]
         return f"the concrete types here are {', '.join(concrete)}" if concrete else None
 
     # ------------------------------------------------------------ pass 3: the schema

@@ -10,9 +10,10 @@ ancestors.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Iterable, Iterator
+from typing import Iterator
 
 from kdsl import ir
+from kdsl.lower.classes import ClassIndex
 
 @dataclass(frozen=True)
 class PlanningFeatures:
@@ -72,18 +73,8 @@ def used_classes(model: ir.Model) -> tuple[str, ...]:
     A type name that is not a class (unknown, or a value type) is left out; the semantic rules
     and the PDDL target's check report those.
     """
-    classes = {c.name: c for c in reversed(model.classes)}  # the first definition wins
+    index = ClassIndex(model)
     used: set[str] = set()
     for name, _ in parameter_types(model):
-        used.update(ancestry(name, classes))
-    return tuple(c.name for c in model.classes if c.name in used and classes[c.name] is c)
-
-
-def ancestry(name: str, classes: dict[str, ir.Class]) -> Iterable[str]:
-    """``name`` and its ancestors, nearest first; stops at an unknown class or a cycle."""
-    seen: list[str] = []
-    current: str | None = name
-    while current is not None and current in classes and current not in seen:
-        seen.append(current)
-        current = classes[current].parent
-    return seen
+        used.update(index.ancestors(name))
+    return tuple(c.name for c in model.classes if c.name in used and index.classes[c.name] is c)

@@ -16,6 +16,7 @@ from typing import Callable, Iterable, Sequence
 from kdsl import ir
 from kdsl.diagnostics import Diagnostic
 from kdsl.lower import features
+from kdsl.lower.classes import by_name
 from kdsl.lower.owl2pddl import OwlReadError, read_model
 from kdsl.lower.owl_read import OwlLoadError, load_texts
 
@@ -108,8 +109,8 @@ def compare(model: ir.Model, rebuilt: ir.Model) -> Found:
 
 
 def _compare_classes(model: ir.Model, rebuilt: ir.Model, add: Callable) -> None:
-    mine = {c.name: c for c in reversed(model.classes)}
-    theirs = {c.name: c for c in reversed(rebuilt.classes)}
+    mine = by_name(model.classes)
+    theirs = by_name(rebuilt.classes)
     for name in features.used_classes(model):
         other = theirs.get(name)
         if other is None:

@@ -23,6 +23,7 @@ from dataclasses import dataclass
 from typing import Iterator
 
 from kdsl import ir
+from kdsl.lower import classes
 
 RDF = "http://www.w3.org/1999/02/22-rdf-syntax-ns#"
 RDFS = "http://www.w3.org/2000/01/rdf-schema#"
@@ -195,34 +196,16 @@ class Property:
         return None
 
 
-class ClassIndex:
-    """The classes and simple types of a model by name; safe on cycles and unknown names."""
+class ClassIndex(classes.ClassIndex):
+    """The class model as OWL sees it: attributes as properties, simple types as datatypes."""
 
     def __init__(self, model: ir.Model) -> None:
-        self.model = model
-        self.classes: dict[str, ir.Class] = {}
-        for c in model.classes:
-            self.classes.setdefault(c.name, c)
-        self.types: dict[str, ir.SimpleType] = {}
-        for t in model.types:
-            self.types.setdefault(t.name, t)
+        super().__init__(model)
         self._found: dict[tuple[str, str], Property | None] = {}
-        self.children: dict[str, list[str]] = {}
-        for c in self.classes.values():
-            if c.parent in self.classes and c.parent != c.name:
-                self.children.setdefault(c.parent, []).append(c.name)
-
-    def ancestors(self, name: str) -> list[str]:
-        """``name`` and its superclasses, nearest first."""
-        chain: list[str] = []
-        current: str | None = name
-        while current is not None and current in self.classes and current not in chain:
-            chain.append(current)
-            current = self.classes[current].parent
-        return chain
 
     def roots(self) -> list[str]:
-        return [c.name for c in self.classes.values() if c.parent not in self.classes]
+        """The roots of the OWL class hierarchy: classes whose parent is no class of the model."""
+        return self.hierarchy_roots()
 
     def properties(self, cls: ir.Class) -> list[Property]:
         return [Property(cls.name, a, a.type in self.classes) for a in cls.attributes]
@@ -231,15 +214,9 @@ class ClassIndex:
         """The attribute ``attribute`` of ``cls`` or of its nearest ancestor that declares it."""
         key = (cls, attribute)
         if key not in self._found:
-            self._found[key] = self._find_attribute(cls, attribute)
+            found = self.declaration(cls, attribute)
+            self._found[key] = Property(found[0], found[1], found[1].type in self.classes) if found else None
         return self._found[key]
-
-    def _find_attribute(self, cls: str, attribute: str) -> Property | None:
-        for owner in self.ancestors(cls):
-            for a in self.classes[owner].attributes:
-                if a.name == attribute:
-                    return Property(owner, a, a.type in self.classes)
-        return None
 
     def datatype(self, type_name: str, model_ns: str) -> str | None:
         """The IRI of the datatype of a value-typed attribute (a simple type or a built-in)."""
@@ -249,8 +226,4 @@ class ClassIndex:
 
     def base_datatype(self, type_name: str) -> str | None:
         """The XSD datatype literals of ``type_name`` are written in (a simple type's base)."""
-        seen: set[str] = set()
-        while type_name in self.types and type_name not in seen:
-            seen.add(type_name)
-            type_name = self.types[type_name].base
-        return xsd_datatype(type_name)
+        return xsd_datatype(self.rests_on(type_name))

@@ -32,6 +32,7 @@ from functools import cached_property
 from typing import Callable, Literal, Sequence
 
 from kdsl import ir
+from kdsl.lower.classes import ClassIndex
 from kdsl.lower.owl_names import property_name
 
 KEY = "_NAME"
@@ -187,57 +188,32 @@ def table_provider(fn: TableProvider) -> TableProvider:
     return fn
 
 
-class Relational:
+class Relational(ClassIndex):
     """The relational view of a model; safe on models with unknown names or cycles."""
 
     def __init__(self, model: ir.Model) -> None:
-        self.model = model
-        self.classes: dict[str, ir.Class] = {}
-        for c in model.classes:
-            self.classes.setdefault(c.name, c)
-        self.types: dict[str, ir.SimpleType] = {}
-        for t in model.types:
-            self.types.setdefault(t.name, t)
+        super().__init__(model)
         self._slots: dict[tuple[str, str], Slot | None] = {}
         self._chains: dict[str, list[str]] = {}
 
     # ------------------------------------------------------------ hierarchy
-    def ancestors(self, name: str) -> list[str]:
-        """``name`` and its superclasses, nearest first; stops at unknown names and cycles."""
-        chain: list[str] = []
-        current: str | None = name
-        while current is not None and current in self.classes and current not in chain:
-            chain.append(current)
-            current = self.classes[current].parent
-        return chain
-
     def chain(self, name: str) -> list[str]:
         """The tables an object of class ``name`` has rows in, root first."""
         if name not in self._chains:
             self._chains[name] = list(reversed(self.ancestors(name)))
         return self._chains[name]
 
-    def parent(self, name: str) -> str | None:
-        chain = self.ancestors(name)
-        return chain[1] if len(chain) > 1 else None
-
-    def concrete_below(self, name: str) -> list[str]:
-        return [c for c, k in self.classes.items() if not k.abstract and name in self.ancestors(c)]
-
     @cached_property
     def class_order(self) -> list[str]:
         """Classes in hierarchy pre-order: each root in declaration order, then its subclasses."""
-        children: dict[str | None, list[str]] = {}
-        for c in self.classes:
-            children.setdefault(self.parent(c), []).append(c)
         out: list[str] = []
-        stack = list(reversed(children.get(None, [])))
+        stack = list(reversed([c for c in self.classes if self.parent(c) is None]))
         while stack:
             c = stack.pop()
             if c in out:
                 continue
             out.append(c)
-            stack.extend(reversed(children.get(c, [])))
+            stack.extend(reversed(self.children.get(c, [])))
         # classes in an inheritance cycle have no root; keep them, in declaration order
         return out + [c for c in self.classes if c not in out]
 
@@ -248,16 +224,11 @@ class Relational:
     def simple(self, type_name: str) -> tuple[LogicalType, tuple[tuple[str, Decimal], ...], tuple[str, ...]]:
         """Logical type, bounds and enumeration values of a simple type or built-in."""
         bounds: list[tuple[str, Decimal]] = []
-        seen: set[str] = set()
-        name = type_name
-        while name in self.types and name not in seen:
-            seen.add(name)
-            t = self.types[name]
+        for t in self.type_chain(type_name):
             if t.is_enum:
                 return "token", (), t.values
             bounds.extend((b.op, b.value) for b in t.bounds)
-            name = t.base
-        logical, implied = BUILTINS.get(name, ("text", ()))
+        logical, implied = BUILTINS.get(self.rests_on(type_name), ("text", ()))
         return logical, tuple(bounds) + tuple((op, Decimal(v)) for op, v in implied), ()
 
     # ------------------------------------------------------------ where attributes live
@@ -272,10 +243,8 @@ class Relational:
         """The slot of attribute ``attribute`` of an object of class ``cls`` (nearest class first)."""
         key = (cls, attribute)
         if key not in self._slots:
-            self._slots[key] = next(
-                (self.slot(c, a) for c in self.ancestors(cls) for a in self.classes[c].attributes if a.name == attribute),
-                None,
-            )
+            found = self.declaration(cls, attribute)
+            self._slots[key] = self.slot(*found) if found else None
         return self._slots[key]
 
     # ------------------------------------------------------------ tables

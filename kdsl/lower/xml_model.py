@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from functools import cached_property
 
 from kdsl import ir
+from kdsl.lower.classes import ClassIndex
 
 NAME_ELEMENT = "Name"
 ROOT_SETTING = "xml_root"
@@ -52,41 +53,16 @@ class Field:
         return self.attribute.name
 
 
-class XmlModel:
+class XmlModel(ClassIndex):
     """Index of the class model for the XML targets; safe on models with cycles or unknown names."""
 
-    def __init__(self, model: ir.Model) -> None:
-        self.model = model
-        self.classes: dict[str, ir.Class] = {}
-        for c in model.classes:
-            self.classes.setdefault(c.name, c)
-        self.types: dict[str, ir.SimpleType] = {}
-        for t in model.types:
-            self.types.setdefault(t.name, t)
-
     # ------------------------------------------------------------ hierarchy
-    def ancestors(self, name: str) -> list[str]:
-        """``name`` and its superclasses, nearest first; stops at unknown names and cycles."""
-        chain: list[str] = []
-        current: str | None = name
-        while current is not None and current in self.classes and current not in chain:
-            chain.append(current)
-            current = self.classes[current].parent
-        return chain
-
     def is_subclass(self, name: str, of: str) -> bool:
         return of in self.ancestors(name)
 
-    def subclasses(self, name: str) -> list[str]:
-        """``name`` and every class below it, in declaration order."""
-        return [c for c in self.classes if self.is_subclass(c, name)]
-
     def fields(self, name: str) -> list[Field]:
         """Every element of the class's content, root class first (XSD extension order)."""
-        out: list[Field] = []
-        for cls in reversed(self.ancestors(name)):
-            out.extend(Field(a, cls) for a in self.classes[cls].attributes)
-        return out
+        return [Field(a, owner) for owner, a in self.attributes(name)]
 
     def field(self, cls: str, attribute: str) -> Field | None:
         for f in self.fields(cls):
@@ -108,21 +84,13 @@ class XmlModel:
         return self.simple_kind(attribute.type)
 
     def simple_kind(self, name: str) -> str:
-        seen: set[str] = set()
-        while name in self.types and name not in seen:
-            seen.add(name)
-            t = self.types[name]
-            if t.is_enum:
-                return "enum"
-            name = t.base
-        return BUILTINS.get(name, "unknown")
+        if any(t.is_enum for t in self.type_chain(name)):
+            return "enum"
+        return BUILTINS.get(self.rests_on(name), "unknown")
 
     def builtin_of(self, name: str) -> str | None:
         """The XSD built-in a simple type (or built-in name) finally rests on."""
-        seen: set[str] = set()
-        while name in self.types and name not in seen:
-            seen.add(name)
-            name = self.types[name].base
+        name = self.rests_on(name)
         return name if name in BUILTINS else None
 
     def xsd_type(self, name: str) -> str:
