@@ -165,6 +165,8 @@ def solve_pddl(pddl: Pddl, scenario: str, planner: str = DEFAULT_PLANNER, timeou
         raise PlanningError(f"the planner {planner} cannot solve this problem: {e or type(e).__name__}", environment=True) from None
     except OSError as e:
         raise PlanningError(f"the planner {planner} could not be run: {e}", environment=True) from None
+    except Exception as e:  # an engine's own failure (its output unreadable, say): said plainly
+        raise PlanningError(f"the planner {planner} failed: {type(e).__name__}: {e}", environment=True) from None
     if result.status not in (Status.SOLVED_SATISFICING, Status.SOLVED_OPTIMALLY) or result.plan is None:
         raise PlanningError(_no_plan_message(result.status.name, planner, scenario, timeout), hint=_no_plan_hint(result))
     _validate(env, problem, result.plan, planner, scenario)
