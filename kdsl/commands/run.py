@@ -83,8 +83,10 @@ def plan(
     out: Optional[Path] = typer.Option(None, "--out", help="Write the plan to this file instead of stdout."),
     fmt: str = FormatOpt,
 ) -> None:
-    """Solve the scenario's PDDL with a unified-planning engine, validate the plan, and print it
-    in NIST's plan format: one (action arg ...) per line."""
+    """Plan a scenario: solve its PDDL, validate the plan, print it in NIST's plan format.
+
+    The engine is a unified-planning one-shot planner (ENHSP by default, which needs Java); the
+    plan is checked by unified-planning's validator and printed one (action arg ...) per line."""
     from kdsl.cli import EXIT_MODEL, EXIT_USAGE, Format, report
     from kdsl.runtime.planner import PlanningError, solve
 
@@ -118,15 +120,17 @@ def run(
         None, "--db", help="Read the initial poses from this world database (kdsl db load), not from the model."
     ),
     inject: Optional[list[str]] = typer.Option(
-        None, "--inject", help="A fault for the simulator, ACTION[@N]:drop|stick|miss (repeatable), e.g. put-part@2:drop."
+        None, "--inject", help="A fault for the simulator (repeatable): ACTION@N:drop, :stick or :miss on the N-th run of ACTION (@N may be left out), e.g. put-part@2:drop."
     ),
     max_replans: int = typer.Option(5, "--max-replans", help="Stop after this many replans."),
     out: Optional[Path] = typer.Option(None, "--out", help="Write the CRCL program to this file instead of stdout."),
     fmt: str = FormatOpt,
 ) -> None:
-    """Plan, bind the plan to the world (late binding), write the CRCL program, and execute it on
-    the simulated world under the system monitor: each step's predicates are checked against the
-    plan, failures are diagnosed by the model's failure modes and recovered by replanning."""
+    """Plan, bind to the world, write the CRCL program, and execute it under the system monitor.
+
+    Each step is bound to the world as it is then (late binding), carried out on the simulated
+    cell, and checked by the predicates' spatial definitions; a failure is diagnosed by the
+    model's failure modes and recovered by replanning."""
     from kdsl.cli import EXIT_MODEL, EXIT_USAGE, Format, fail_usage, report
     from kdsl.crcl.schema import program_schema
     from kdsl.db.connect import DbError
