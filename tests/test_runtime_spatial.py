@@ -207,3 +207,16 @@ def test_monitored_definitions_along_nists_plan(monitored, reference):
             continue
         assert agreed > 0 and not disagreed, (name, disagreed[:1])
     assert {"part-location-kit", "part-location-partstray", "part-location-robot", "robot-holds-part"} <= set(table)
+
+
+def test_the_monitored_model_differs_from_kitting_only_in_five_definitions(kitting, monitored):
+    """tests/data/runtime/kitting-monitored copies models/kitting/predicates.kdsl: when the
+    kitting model's predicates change, this copy must follow."""
+    ours = {p.name: p for p in monitored.predicates}
+    theirs = {p.name: p for p in kitting.predicates}
+    assert list(ours) == list(theirs)
+    for name, p in theirs.items():
+        assert (ours[name].params, ours[name].doc) == (p.params, p.doc), name
+    changed = sorted(n for n, p in theirs.items() if ours[n].definition != p.definition)
+    assert changed == ["kit-location-lbwk", "part-location-kit", "part-location-partstray", "part-location-robot", "robot-holds-part"]
+    assert monitored.functions == kitting.functions and monitored.actions == kitting.actions
