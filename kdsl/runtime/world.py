@@ -72,6 +72,8 @@ class Schema:
 
 @dataclass
 class Thing:
+    """A world instance: its frame (parent and local pose), its shape and its links."""
+
     name: str
     cls: str
     parent: str | None = None  # frame parent; None for the root and for things not located
@@ -244,10 +246,8 @@ class World:
         current: str | None = name
         while current is not None:
             t = self.things.get(current)
-            if t is None or t.local is None or current in seen:
+            if t is None or t.local is None or current in seen:  # missing, no pose, or a cycle
                 return None
-            if t.parent is None and not t.located and current == name:
-                return None  # not located at all
             seen.add(current)
             m = t.local @ m
             current = t.parent
