@@ -186,7 +186,7 @@ class Simulator:
         w.unlink(inside, keep_within=inside)
         w.reparent(obj, effector)
         tool.held = obj
-        if self.conv.held in {a.name for a in w.schema.attributes(w.things[effector].cls)}:
+        if self.conv.held in {a.name for a in w.schema.attrs(w.things[effector].cls)}:
             w.set_links(effector, self.conv.held, [obj])
         return f"{effector} took {obj}"
 
@@ -338,7 +338,7 @@ class Simulator:
         w = self.world
         t = Thing(name, cls)
         parts: list[str] = []
-        for a in w.schema.attributes(cls):
+        for a in w.schema.attrs(cls):
             if not w.schema.is_class(a.type) or a.min < 1 or a.many:
                 continue
             if not a.ref:
@@ -346,7 +346,7 @@ class Simulator:
                 if fit is not None:
                     t.links[a.name] = [fit]
                     parts.append(fit)
-        for a in w.schema.attributes(cls):
+        for a in w.schema.attrs(cls):
             if a.ref and w.schema.is_class(a.type) and a.min >= 1 and not a.many:
                 choice = self._referent(a.type, parts)
                 if choice is not None:

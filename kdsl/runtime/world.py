@@ -27,6 +27,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from kdsl import ir
+from kdsl.lower.classes import ClassIndex
 from kdsl.runtime.geometry import IDENTITY, Shape, box, inverse, pose_matrix
 
 LOCATION = "PrimaryLocation"
@@ -35,39 +36,16 @@ POINT, X_AXIS, Z_AXIS = "Point", "XAxis", "ZAxis"
 SHAPE_OWN, SHAPE_OF_SKU = "InternalShape", "Shape"
 
 
-class Schema:
-    """What the run time needs of a model's classes: ancestry and (inherited) attributes."""
+class Schema(ClassIndex):
+    """The model's class index (kdsl.lower.classes), asked for attributes themselves."""
 
-    def __init__(self, model: ir.Model) -> None:
-        self.classes = {c.name: c for c in reversed(model.classes)}  # the first definition wins
-        self._ancestors: dict[str, tuple[str, ...]] = {}
-
-    def ancestors(self, cls: str) -> tuple[str, ...]:
-        """``cls`` and its ancestors, nearest first."""
-        if cls not in self._ancestors:
-            out, c = [], cls
-            while c is not None and c not in out:
-                out.append(c)
-                c = self.classes[c].parent if c in self.classes else None
-            self._ancestors[cls] = tuple(out)
-        return self._ancestors[cls]
-
-    def conforms(self, cls: str, to: str) -> bool:
-        return to in self.ancestors(cls)
-
-    def attributes(self, cls: str) -> list[ir.Attribute]:
+    def attrs(self, cls: str) -> list[ir.Attribute]:
         """Every attribute of ``cls``, the root class's first."""
-        out: list[ir.Attribute] = []
-        for c in reversed(self.ancestors(cls)):
-            if c in self.classes:
-                out.extend(self.classes[c].attributes)
-        return out
+        return [a for _, a in self.attributes(cls)]
 
     def attribute(self, cls: str, name: str) -> ir.Attribute | None:
-        return next((a for a in self.attributes(cls) if a.name == name), None)
-
-    def is_class(self, name: str) -> bool:
-        return name in self.classes
+        found = self.declaration(cls, name)
+        return found[1] if found is not None else None
 
 
 @dataclass
@@ -343,7 +321,7 @@ class World:
         t = self.things.get(owner)
         if t is None or not t.cls:
             return None
-        for a in self.schema.attributes(t.cls):
+        for a in self.schema.attrs(t.cls):
             if a.ref or not self.schema.is_class(a.type) or a.name in (LOCATION, "SecondaryLocation"):
                 continue
             if self.schema.conforms(cls, a.type):
