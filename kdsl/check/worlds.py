@@ -23,6 +23,7 @@ from kdsl.check.context import Context, plural, where
 from kdsl.check.scenarios import scenario_objects
 from kdsl.diagnostics import did_you_mean
 from kdsl.prelude import INTEGER_TYPES, NUMERIC_TYPES
+from kdsl.values import describe
 
 _NMTOKEN = re.compile(r"[\w.\-:\u00b7]+")
 _NCNAME = re.compile(r"[^\W\d][\w.\-]*")
@@ -46,22 +47,6 @@ def all_instances(world: tuple[ir.Instance, ...]) -> list[ir.Instance]:
         elif isinstance(v, ir.ListValue):
             stack.extend(reversed(v.items))
     return out
-
-
-def _describe(v: ir.Value) -> str:
-    if isinstance(v, ir.Number):
-        return f"the number {v.value}"
-    if isinstance(v, ir.String):
-        return "a string"
-    if isinstance(v, ir.Bool):
-        return "true" if v.value else "false"
-    if isinstance(v, ir.Ref):
-        return f"the name '{v.name}'"
-    if isinstance(v, ir.Instance):
-        return f"a nested {v.cls}"
-    if isinstance(v, ir.ListValue):
-        return "a list"
-    return "an expression"
 
 
 class _World:
@@ -214,7 +199,7 @@ class _World:
             self._simple_value(attr, v, span)
 
     def _wrong_kind(self, attr: ir.Attribute, v: ir.Value, span: ir.Span | None, wants: str, hint: str | None = None) -> None:
-        self.ctx.error("KD114", f"'{attr.name}' takes {wants}, not {_describe(v)}", span, hint=hint)
+        self.ctx.error("KD114", f"'{attr.name}' takes {wants}, not {describe(v)}", span, hint=hint)
 
     def _object_value(self, attr: ir.Attribute, v: ir.Value, span: ir.Span | None) -> None:
         sym = self.sym

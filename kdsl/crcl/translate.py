@@ -29,10 +29,14 @@ from kdsl.crcl.template import (
     Token,
     format_value,
     placeholders,
+    quote,
 )
 from kdsl.crcl.vocabulary import DERIVED, ArgSpec, Signature, signatures
 from kdsl.diagnostics import Diagnostics, did_you_mean
+from kdsl.emit.base import format_number
 from kdsl.lower.classes import ClassIndex
+from kdsl.syntax import printer
+from kdsl.values import describe
 
 # A class can have a pose if it or an ancestor has this attribute (SolidObject in the kitting
 # model, after NIST's kitting schema, where every SolidObject has a PrimaryLocation).
@@ -413,19 +417,9 @@ _POSE_HINT = "a pose is pose(p), above(P, h) or slot(kit, part)"
 
 
 def _kind_of(v: ir.Value) -> str:
-    if isinstance(v, ir.Number):
-        return f"the number {format_value(v.value) if fits_double(v.value) else v.value}"
-    if isinstance(v, ir.String):
-        return "a string"
-    if isinstance(v, ir.Bool):
-        return "true" if v.value else "false"
-    if isinstance(v, ir.Ref):
-        return f"the name '{v.name}'"
-    if isinstance(v, ir.Call):
-        return f"{v.name}(...)"
-    if isinstance(v, ir.ListValue):
-        return "a list"
-    return "an instance"
+    """``the number 0.5``: numbers in plain digits, as the command tables write them (the
+    Decimal's own form when beyond xs:double, where plain digits would run to hundreds)."""
+    return describe(v, number=lambda d: format_number(d) if fits_double(d) else str(d))
 
 
 def _kind_hint(v: ir.Value, spec: ArgSpec) -> str | None:
@@ -448,32 +442,9 @@ def _params_hint(ctx: ActionContext) -> str:
 
 
 def _source(cmd: ir.RobotCommand) -> str:
-    """The command as kdsl text, canonically spaced (for documentation)."""
-    return f"{cmd.name}({', '.join(_arg_text(a) for a in cmd.args)})"
-
-
-def _arg_text(a: ir.Arg) -> str:
-    text = _value_text(a.value)
-    return f"{a.name}: {text}" if a.name else text
-
-
-def _value_text(v: ir.Value) -> str:
-    from kdsl.crcl.template import quote
-    from kdsl.emit.base import format_number
-
-    if isinstance(v, ir.Number):
-        return format_number(v.value)
-    if isinstance(v, ir.String):
-        return quote(v.value)
-    if isinstance(v, ir.Bool):
-        return "true" if v.value else "false"
-    if isinstance(v, ir.Ref):
-        return v.name
-    if isinstance(v, ir.Call):
-        return f"{v.name}({', '.join(_arg_text(a) for a in v.args)})"
-    if isinstance(v, ir.ListValue):
-        return "[" + ", ".join(_value_text(i) for i in v.items) + "]"
-    return v.name if isinstance(v, ir.Instance) else "?"
+    """The command as kdsl text, canonically spaced, numbers and strings as the command
+    tables write them (for documentation)."""
+    return printer.command(cmd, numbers=format_number, strings=quote)
 
 
 def translate_action(action: ir.Action, model: ir.Model, diags: Diagnostics) -> list[CommandTemplate]:

@@ -10,11 +10,14 @@ get the parentheses their precedence needs.
 from __future__ import annotations
 
 from decimal import Decimal
-from typing import Iterable
+from typing import Callable, Iterable
 
 from kdsl import ir
 
 # ------------------------------------------------------------------ leaves
+
+Numbers = Callable[[Decimal], str]  # how a number is written
+Strings = Callable[[str], str]  # how a string is written (quoted)
 
 
 def number(value: Decimal) -> str:
@@ -94,34 +97,43 @@ def effect(e: ir.Effect) -> str:
     return f"{e.op} {expr(e.target)} {word} {expr(e.value)}"
 
 
-def value(v: ir.Value) -> str:
-    """A value in DSL notation: commands, settings and (inline) world values."""
+def value(v: ir.Value, *, numbers: Numbers = number, strings: Strings = string) -> str:
+    """A value in DSL notation: commands, settings and (inline) world values.
+
+    ``numbers`` and ``strings`` spell the leaves: by default as the grammar reads them back
+    (a number's own digits); the CRCL tables' source column normalises them instead.
+    """
     if isinstance(v, ir.Number):
-        return number(v.value)
+        return numbers(v.value)
     if isinstance(v, ir.String):
-        return string(v.value)
+        return strings(v.value)
     if isinstance(v, ir.Bool):
         return "true" if v.value else "false"
     if isinstance(v, ir.Ref):
         return v.name
     if isinstance(v, ir.Call):
-        return f"{v.name}({args(v.args)})"
+        return f"{v.name}({args(v.args, numbers=numbers, strings=strings)})"
     if isinstance(v, ir.ListValue):
-        return "[" + ", ".join(value(i) for i in v.items) + "]"
+        return "[" + ", ".join(value(i, numbers=numbers, strings=strings) for i in v.items) + "]"
     if isinstance(v, ir.Instance):
         head = f"{v.cls} {v.name}" if v.name else v.cls
         if not v.slots and v.name:
             return head
-        return f"{head}({', '.join(f'{s.attribute}: {value(s.value)}' for s in v.slots)})"
+        slots = ", ".join(f"{s.attribute}: {value(s.value, numbers=numbers, strings=strings)}" for s in v.slots)
+        return f"{head}({slots})"
     raise TypeError(f"not a value: {type(v).__name__}")
 
 
-def args(items: Iterable[ir.Arg]) -> str:
-    return ", ".join(f"{a.name}: {value(a.value)}" if a.name else value(a.value) for a in items)
+def args(items: Iterable[ir.Arg], *, numbers: Numbers = number, strings: Strings = string) -> str:
+    def one(a: ir.Arg) -> str:
+        text = value(a.value, numbers=numbers, strings=strings)
+        return f"{a.name}: {text}" if a.name else text
+
+    return ", ".join(one(a) for a in items)
 
 
-def command(c: ir.RobotCommand) -> str:
-    return f"{c.name}({args(c.args)})"
+def command(c: ir.RobotCommand, *, numbers: Numbers = number, strings: Strings = string) -> str:
+    return f"{c.name}({args(c.args, numbers=numbers, strings=strings)})"
 
 
 def detector(d: ir.Detector) -> str:
