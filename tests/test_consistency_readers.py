@@ -276,3 +276,16 @@ def test_a_pddl_comment_change_is_not_read_again(kitting: BuildResult, monkeypat
     changed["pddl/domain.pddl"] = changed["pddl/domain.pddl"].replace("(:action put-part", "(:action put-parts", 1)
     with pytest.raises(AssertionError, match="read again"):
         read_pddl(changed)
+
+
+def test_the_pddl_package_reads_the_same_with_its_grammar_reused(kitting: BuildResult) -> None:
+    from pddl.parser.domain import DomainParser
+    from pddl.parser.problem import ProblemParser
+
+    from kdsl.consistency.read_pddl import parse
+
+    domain = kitting.files["pddl/domain.pddl"]
+    assert parse("domain", domain) == DomainParser()(domain)
+    for rel in ("pddl/problem-a2b1c1.pddl", "pddl/problem-a4b4c2.pddl", "pddl/problem-a2b1c1.pddl"):
+        mine, theirs = parse("problem", kitting.files[rel]), ProblemParser()(kitting.files[rel])
+        assert mine == theirs and str(mine) == str(theirs) and mine.objects == theirs.objects

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import re
 import sys
+from functools import lru_cache
 from typing import Any, Callable
 
 from kdsl.consistency.cache import cached
@@ -89,6 +90,37 @@ def _pddl_version() -> str:
     return version("pddl")
 
 
+@lru_cache(maxsize=2)
+def _lark(start: str) -> Any:
+    """The pddl package's own grammar as an LALR parser, built once per process."""
+    from lark import Lark
+    from pddl.parser import GRAMMAR_FILE, PARSERS_DIRECTORY
+
+    return Lark(GRAMMAR_FILE.read_text(), parser="lalr", import_paths=[PARSERS_DIRECTORY], start=start)
+
+
+def parse(start: str, text: str) -> Any:
+    """The pddl package's Domain or Problem of ``text``.
+
+    ``DomainParser()(text)`` would build the grammar anew at each call (0.05 s, eight times a
+    check), and one parser object cannot be reused, since its transformer keeps the objects and
+    constants of the last text. So: the package's grammar, built once, and a fresh transformer
+    of the package's for each text — the same result (a test compares them).
+    """
+    try:
+        from pddl.parser.domain import DomainTransformer
+        from pddl.parser.problem import ProblemTransformer
+
+        parser = _lark(start)
+    except (ImportError, AttributeError, OSError):  # another pddl version: its public parsers
+        from pddl.parser.domain import DomainParser
+        from pddl.parser.problem import ProblemParser
+
+        return (DomainParser if start == "domain" else ProblemParser)()(text)
+    transformer = DomainTransformer() if start == "domain" else ProblemTransformer()
+    return transformer.transform(parser.parse(text))
+
+
 def _keeping_tracebacklimit(fn: Callable[[], Any]) -> Any:
     """pddl 0.5.1 sets ``sys.tracebacklimit = 0`` while parsing and leaves it set."""
     had = hasattr(sys, "tracebacklimit")
@@ -139,11 +171,9 @@ def _tags(term: Any) -> str | None:
 
 
 def _domain(text: str) -> Inventory:
-    from pddl.parser.domain import DomainParser
-
     inv = Inventory("pddl")
     try:
-        d = _keeping_tracebacklimit(lambda: DomainParser()(text))
+        d = _keeping_tracebacklimit(lambda: parse("domain", text))
     except Exception as e:  # lark and pddl raise many kinds; each means "does not reload"
         line, column = position_of(e)
         action = action_at(text, line)
@@ -162,11 +192,9 @@ def _domain(text: str) -> Inventory:
 
 
 def _problem(rel: str, text: str) -> Inventory:
-    from pddl.parser.problem import ProblemParser
-
     inv = Inventory("pddl")
     try:
-        p = _keeping_tracebacklimit(lambda: ProblemParser()(text))
+        p = _keeping_tracebacklimit(lambda: parse("problem", text))
     except Exception as e:
         line, column = position_of(e)
         inv.fail(Failure(rel, message_of(e), "pddl", line, column))
