@@ -78,8 +78,8 @@ class _KdslIndenter(Indenter):
             yield tok
 
 
-@lru_cache(maxsize=1)
-def _parser() -> Lark:
+def _lark(**options: object) -> Lark:
+    """The grammar as one LALR parser; whole files and fragments differ only in start rules."""
     return Lark(
         grammar_path().read_text(encoding="utf-8"),
         parser="lalr",
@@ -87,7 +87,13 @@ def _parser() -> Lark:
         propagate_positions=True,
         maybe_placeholders=True,
         cache=False,
+        **options,
     )
+
+
+@lru_cache(maxsize=1)
+def _parser() -> Lark:
+    return _lark()
 
 
 def token_span(tok: Token, file: str) -> Span:
@@ -244,15 +250,7 @@ Locate = Callable[[int], tuple[int, int]]
 
 @lru_cache(maxsize=1)
 def _fragment_parser() -> Lark:
-    return Lark(
-        grammar_path().read_text(encoding="utf-8"),
-        parser="lalr",
-        postlex=_KdslIndenter(),
-        propagate_positions=True,
-        maybe_placeholders=True,
-        cache=False,
-        start=list(FRAGMENT_RULES),
-    )
+    return _lark(start=list(FRAGMENT_RULES))
 
 
 def parse_fragment(
