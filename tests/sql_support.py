@@ -1,5 +1,6 @@
-"""Support for the SQL tests: a fresh database per test on each server, native script runners,
-table dumps, and an independent (numpy) composition of the world's poses.
+"""Support for the SQL tests: the small test cell's SQL build, a fresh database per test on each
+server, native script runners, table dumps, and an independent (numpy) composition of the
+world's poses.
 
 Each PostgreSQL target is a schema ``kdsl_test_<random>`` reached through ``search_path``;
 each MariaDB target a database ``kdsl_test_<random>``; both are dropped after the test. The
@@ -20,8 +21,18 @@ import pytest
 from sqlalchemy.engine import make_url
 
 from kdsl import ir
+from kdsl.build import BuildResult, compile_model
+from tests.conftest import ROOT
 
 DIALECTS = ("sqlite", "postgresql", "mysql")
+CELL = ROOT / "tests" / "data" / "sql" / "cell"  # a small model with awkward names and strings
+
+
+def sql_build(model_dir: Path) -> BuildResult:
+    """The SQL target's files of a model the rules accept."""
+    result = compile_model(model_dir, ["sql"])
+    assert result.ok, [d.message for d in result.diagnostics if d.is_error]
+    return result
 
 
 @dataclass

@@ -9,41 +9,33 @@ names and strings intact, and compute the same poses as numpy does from the mode
 from __future__ import annotations
 
 from decimal import Decimal
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 from kdsl import ir
-from kdsl.build import compile_model
-from tests.conftest import KITTING, ROOT
+from tests.conftest import KITTING
 from tests.sql_support import (  # noqa: F401  (fixtures)
+    CELL,
     Target,
     composed_poses,
     mysql_target,
     postgresql_target,
+    sql_build,
     sqlite_target,
     target,
     world_instances,
 )
 
-CELL = ROOT / "tests" / "data" / "sql" / "cell"
-
-
-def _build(model_dir: Path):
-    result = compile_model(model_dir, ["sql"])
-    assert result.ok, [d.message for d in result.diagnostics if d.is_error]
-    return result
-
 
 @pytest.fixture(scope="module")
 def cell():
-    return _build(CELL)
+    return sql_build(CELL)
 
 
 @pytest.fixture(scope="module")
 def kitting():
-    return _build(KITTING)
+    return sql_build(KITTING)
 
 
 def _load(t: Target, build, scenario: str) -> None:

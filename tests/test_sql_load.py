@@ -13,25 +13,23 @@ from kdsl.cli import app
 from kdsl.db.connect import DbError
 from kdsl.db.load import load_world
 from kdsl.lower.relational import lower
-from tests.conftest import ROOT
 from tests.sql_support import (  # noqa: F401  (fixtures)
+    CELL,
     Target,
     mysql_target,
     postgresql_target,
+    sql_build,
     sqlite_target,
     target,
     world_instances,
 )
 
-CELL = ROOT / "tests" / "data" / "sql" / "cell"
 runner = CliRunner()
 
 
 @pytest.fixture(scope="module")
 def cell():
-    result = compile_model(CELL, ["sql"])
-    assert result.ok
-    return result
+    return sql_build(CELL)
 
 
 def _load(build, scenario: str, url: str, files: dict[str, str] | None = None, replace: bool = False):
