@@ -4,7 +4,8 @@
 
 Copies the model to a temporary folder, builds it, then times ``python -m kdsl check`` (a
 fresh process each time, imports included) in these situations, N times each, and prints a
-Markdown table of the median and the range:
+Markdown table of the wall time (median and range) and the CPU time (median, the worker
+processes included):
 
 - cold: an empty cache of the readers (a first check on a machine, a CI job without a cache);
 - warm: nothing changed since the last check;
@@ -18,6 +19,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import resource
 import shutil
 import statistics
 import subprocess
@@ -29,13 +31,17 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def kdsl(*args: str, env: dict[str, str]) -> float:
+def kdsl(*args: str, env: dict[str, str]) -> tuple[float, float]:
+    """(wall time, CPU time of the process and its workers) of one kdsl command."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
     proc = subprocess.run([sys.executable, "-m", "kdsl", *args], env=env, capture_output=True, text=True)
     elapsed = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
     if proc.returncode != 0 and args[0] == "check":
         raise SystemExit(f"kdsl {' '.join(args)} failed:\n{proc.stderr[-2000:]}")
-    return elapsed
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return elapsed, cpu
 
 
 def toggle_doc(model: Path, edited: list[bool]) -> None:
@@ -67,7 +73,7 @@ def main() -> None:
         base = dict(os.environ, PYTHONPATH=str(ROOT))
         base.pop("KDSL_NO_CACHE", None)
         kdsl("build", str(model), env=base)
-        rows: dict[str, list[float]] = {}
+        rows: dict[str, list[tuple[float, float]]] = {}
         edited = [False]
         for jobs in ("", "1"):
             label = "" if not jobs else " (KDSL_JOBS=1)"
@@ -88,11 +94,15 @@ def main() -> None:
     finally:
         shutil.rmtree(work, ignore_errors=True)
 
-    print(f"`kdsl check {Path(args.model).name}`, {args.repeat} runs each, wall time in seconds (a new process each run)\n")
-    print("| situation | median | min | max |")
-    print("| --- | ---: | ---: | ---: |")
+    load = os.getloadavg()[0]
+    print(f"`kdsl check {Path(args.model).name}`, {args.repeat} runs each (a new process each run), seconds; "
+          f"{os.cpu_count()} CPUs, load average {load:.1f} at the end\n")
+    print("| situation | wall, median | wall, min | wall, max | CPU, median |")
+    print("| --- | ---: | ---: | ---: | ---: |")
     for label, times in [*rows.items(), ("for comparison: kdsl build", build)]:
-        print(f"| {label} | {statistics.median(times):.2f} | {min(times):.2f} | {max(times):.2f} |")
+        wall = [w for w, _ in times]
+        cpu = [c for _, c in times]
+        print(f"| {label} | {statistics.median(wall):.2f} | {min(wall):.2f} | {max(wall):.2f} | {statistics.median(cpu):.2f} |")
 
 
 if __name__ == "__main__":

@@ -18,7 +18,7 @@ from kdsl.build import BuildResult, compile_model
 from kdsl.consistency.artifacts import check_artifacts
 from kdsl.diagnostics import Diagnostic, Diagnostics, render_all
 from kdsl.emit.base import targets
-from tests.conftest import KITTING
+from tests.conftest import KITTING, MODELS, ROOT
 from tests.consistency_support import _own_cache, check_cache  # noqa: F401
 
 
@@ -130,6 +130,24 @@ def test_the_inventories_hold_the_whole_model(kitting: BuildResult) -> None:
     assert {c.name for c in model.classes} <= {t.split("/", 1)[1] for t in sql.of("table") if t.startswith("mysql/")}
     assert set(crcl.of("commands")) == {a.name for a in model.actions if a.commands} == set(sql.of("commands"))
     assert len(xsd.of("world")) == len(model.scenarios)
+
+
+OTHER_MODELS = [
+    MODELS / "kitting-yaml",
+    *(ROOT / "tests" / "data" / area / "cell" for area in ("pddl", "owl", "xsd", "sql")),
+    ROOT / "tests" / "data" / "crcl" / "good",
+]
+
+
+@pytest.mark.parametrize("model_dir", OTHER_MODELS, ids=[p.relative_to(ROOT).as_posix() for p in OTHER_MODELS])
+def test_other_models_are_consistent_too(model_dir: Path) -> None:
+    """Models of other shapes (no pose convention, no robot commands, no xml_root, YAML)."""
+    result = compile_model(model_dir)
+    assert result.ok, render_all(result.diagnostics.errors, result.sources)
+    diags = Diagnostics()
+    inventories = check_artifacts(result, diags)
+    assert set(inventories) == {"pddl", "owl", "xsd", "sql", "crcl"}
+    assert not diags.has_errors, render_all(diags.errors, result.sources)
 
 
 # ------------------------------------------------------------------ one element missing from one target
