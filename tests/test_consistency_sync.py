@@ -185,3 +185,20 @@ def test_json_output_lists_the_findings(cell: Path) -> None:
     items = json.loads(output[output.index("[") :])
     stale = [d for d in items if d["code"] == "KD302"]
     assert len(stale) == 1 and stale[0]["file"].endswith("generated/xsd/kitting.xsd") and stale[0]["line"] > 1
+
+
+def test_windows_line_endings_are_named_as_such(cell: Path) -> None:
+    path = cell / "generated" / "pddl" / "domain.pddl"
+    path.write_bytes(path.read_bytes().replace(b"\n", b"\r\n"))
+    code, output = kdsl("check", cell)
+    assert code == 1, output
+    assert re.search(r"error\[KD302\]: \S*generated/pddl/domain\.pddl has Windows line endings \(CRLF\)", output), output
+    assert ".gitattributes" in output
+
+
+def test_a_long_line_is_cut_in_the_diff(cell: Path) -> None:
+    path = cell / "generated" / "crcl" / "commands.csv"
+    edit(path, "take-kittray,1,", "take-kittray,1," + "x" * 5000)
+    code, output = kdsl("check", cell)
+    assert code == 1, output
+    assert "x" * 150 in output and "x" * 1000 not in output

@@ -23,6 +23,7 @@ from kdsl.frontend.files import display_path
 from kdsl.ir import Span
 
 DIFF_LINES = 24  # per stale file
+DIFF_WIDTH = 200  # characters of a diff line shown
 
 
 def check_all(result: BuildResult, model_dir: Path, out: Path | None = None, reason: bool = False) -> None:
@@ -66,7 +67,15 @@ def check_in_sync(result: BuildResult, out: Path, diags: Diagnostics) -> list[st
             continue
         old = on_disk[rel].decode("utf-8", errors="replace")
         new = fresh[rel]
-        if old != new:
+        if old != new and old.replace("\r\n", "\n") == new:
+            stale.append(rel)
+            diags.error(
+                "KD302",
+                f"{display_path(path)} has Windows line endings (CRLF); kdsl writes \\n, so it differs from a fresh build",
+                Span(file=display_path(path), line=1, column=1),
+                hint="git converted it on checkout: add '**/generated/** -text' to .gitattributes, or run 'kdsl build'",
+            )
+        elif old != new:
             stale.append(rel)
             diags.error(
                 "KD302",
@@ -145,4 +154,5 @@ def short_diff(old: str, new: str, name: str) -> str:
     )
     if len(lines) > DIFF_LINES:
         lines = lines[:DIFF_LINES] + [f"... ({len(lines) - DIFF_LINES} more diff lines)"]
+    lines = [line if len(line) <= DIFF_WIDTH else line[:DIFF_WIDTH] + " ..." for line in lines]
     return "\n".join("    " + line for line in lines)
