@@ -449,8 +449,8 @@ def _source(cmd: ir.RobotCommand) -> str:
 
 def translate_action(action: ir.Action, model: ir.Model, diags: Diagnostics) -> list[CommandTemplate]:
     """The command templates of ``action``, one per valid robot command; problems go to ``diags``."""
-    # a class defined twice (KD102) resolves to its last definition here, not its first
-    ctx = ActionContext(action, ClassIndex(model, classes={c.name: c for c in model.classes}))
+    # a class defined twice (KD102) resolves to its first definition, as in every other stage
+    ctx = ActionContext(action, ClassIndex(model))
     out = []
     for step, cmd in enumerate(action.commands, start=1):
         t = _Translator(ctx, diags)
