@@ -9,6 +9,9 @@ is the model element removed: the finding must be a KD301 at exactly its source 
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -296,3 +299,17 @@ def test_a_partial_build_checks_only_the_targets_built(tmp_path: Path) -> None:
     inventories = check_artifacts(result, diags)
     assert set(inventories) == {"pddl", "crcl"}
     assert not diags.has_errors, render_all(diags.errors, result.sources)
+
+
+def test_a_target_not_built_needs_none_of_its_readers() -> None:
+    """In a fresh process: checking a PDDL-only build imports no OWL, XML or SQL reader."""
+    code = (
+        "import sys; from pathlib import Path; from kdsl.build import compile_model; "
+        "from kdsl.consistency.artifacts import check_artifacts; from kdsl.diagnostics import Diagnostics; "
+        f"r = compile_model(Path({str(KITTING)!r}), ['pddl']); d = Diagnostics(); check_artifacts(r, d); "
+        "assert not d.has_errors; "
+        "print(sorted(m for m in sys.modules if m.startswith(('kdsl.consistency.read_', 'kdsl.consistency.expect_')) or m == 'owlready2'))"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, env={**os.environ, "KDSL_JOBS": "1"})
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "['kdsl.consistency.expect_pddl', 'kdsl.consistency.read_pddl', 'kdsl.consistency.read_up']"

@@ -15,6 +15,7 @@ cached by the content of the files (cache.py), so an unchanged file is not read 
 
 from __future__ import annotations
 
+import importlib
 import time
 from pathlib import Path
 from typing import Callable
@@ -35,27 +36,20 @@ _COST = {UP: 0.75, "pddl": 0.6, OWL_PDDL: 0.5, "owl": 0.45, "xsd": 0.25, "sql": 
 Expecter = Callable[[ir.Model], Expectations]
 
 
-def _targets() -> dict[str, tuple[Reader, Expecter]]:
-    """Each checked target's reader and expectations, imported only when used (PDDL's reader is
-    split in two parts, which run side by side: see _parts)."""
-    from kdsl.consistency.expect_crcl import expect_crcl
-    from kdsl.consistency.expect_owl import expect_owl
-    from kdsl.consistency.expect_pddl import expect_pddl
-    from kdsl.consistency.expect_sql import expect_sql
-    from kdsl.consistency.expect_xsd import expect_xsd
-    from kdsl.consistency.read_crcl import read_crcl
-    from kdsl.consistency.read_owl import read_owl
-    from kdsl.consistency.read_pddl import read_pddl
-    from kdsl.consistency.read_sql import read_sql
-    from kdsl.consistency.read_xsd import read_xsd
+# Each checked target: its reader and its expectations (module:function), imported only for
+# the targets a build produced, so a checkout without a target needs none of its modules.
+TARGETS = {
+    "pddl": ("kdsl.consistency.read_pddl:read_pddl", "kdsl.consistency.expect_pddl:expect_pddl"),
+    "owl": ("kdsl.consistency.read_owl:read_owl", "kdsl.consistency.expect_owl:expect_owl"),
+    "xsd": ("kdsl.consistency.read_xsd:read_xsd", "kdsl.consistency.expect_xsd:expect_xsd"),
+    "sql": ("kdsl.consistency.read_sql:read_sql", "kdsl.consistency.expect_sql:expect_sql"),
+    "crcl": ("kdsl.consistency.read_crcl:read_crcl", "kdsl.consistency.expect_crcl:expect_crcl"),
+}
 
-    return {
-        "pddl": (read_pddl, expect_pddl),
-        "owl": (read_owl, expect_owl),
-        "xsd": (read_xsd, expect_xsd),
-        "sql": (read_sql, expect_sql),
-        "crcl": (read_crcl, expect_crcl),
-    }
+
+def _load(spec: str) -> Callable:
+    module, _, name = spec.partition(":")
+    return getattr(importlib.import_module(module), name)
 
 
 def check_artifacts(
@@ -84,7 +78,8 @@ def check_artifacts(
     for rel, owner in result.owners.items():
         if rel in files:
             by_target.setdefault(owner, {})[rel] = files[rel]
-    checked = {t: rt for t, rt in _targets().items() if t in by_target}  # a target not built owes nothing
+    # a target not built owes nothing (PDDL's reader runs as two parts side by side: _parts)
+    checked = {t: (_load(read), _load(expect)) for t, (read, expect) in TARGETS.items() if t in by_target}
     jobs: dict[str, Job] = {}
     for t, (read, _) in checked.items():
         for name, part in _parts(t, read, reason).items():

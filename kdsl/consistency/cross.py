@@ -14,7 +14,6 @@ from pathlib import Path
 from kdsl import ir
 from kdsl.consistency.cache import cached_value
 from kdsl.consistency.inventory import COMMANDS, Inventory
-from kdsl.consistency.read_crcl import COMMANDS_FILE
 from kdsl.diagnostics import Diagnostic, Diagnostics, Severity
 from kdsl.ir import Span
 
@@ -22,6 +21,8 @@ SQLITE_SCHEMA = "sql/sqlite/schema.sql"
 
 
 def commands_agree(model: ir.Model, crcl: Inventory, sql: Inventory, diags: Diagnostics) -> None:
+    from kdsl.consistency.read_crcl import COMMANDS_FILE
+
     if crcl.failed(COMMANDS_FILE) or sql.failed(SQLITE_SCHEMA):
         return
     spans = {a.name: a.span for a in model.actions}
