@@ -23,17 +23,18 @@ from typing import Callable
 from kdsl import ir
 from kdsl.build import BuildResult
 from kdsl.consistency.compare import compare
-from kdsl.consistency.jobs import Job, run_jobs
 from kdsl.consistency.expect import Expectations
 from kdsl.consistency.inventory import Inventory
+from kdsl.consistency.jobs import Job, run_jobs
 from kdsl.diagnostics import Diagnostics
 from kdsl.frontend.files import display_path
 
 Reader = Callable[[dict[str, str]], Inventory]
-OWL_PDDL, UP = "owl-pddl", "pddl-unified-planning"
-# Rough cost of each job on the kitting model (seconds, cold), so the pool starts the longest first.
-_COST = {UP: 0.75, "pddl": 0.6, OWL_PDDL: 0.5, "owl": 0.45, "xsd": 0.25, "sql": 0.15, "crcl": 0.0}
 Expecter = Callable[[ir.Model], Expectations]
+OWL_PDDL, UP = "owl-pddl", "pddl-unified-planning"
+# Rough cost of each job on the kitting model (seconds, cold; docs/performance.md), so that the
+# pool starts the longest first.
+_COST = {UP: 0.83, "owl": 0.46, OWL_PDDL: 0.43, "pddl": 0.21, "xsd": 0.19, "sql": 0.09, "crcl": 0.0}
 
 
 # Each checked target: its reader and its expectations (module:function), imported only for
