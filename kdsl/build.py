@@ -149,8 +149,15 @@ def existing_files(out: Path) -> dict[str, bytes]:
 def build(model_dir: Path, out: Path | None = None, target_names: list[str] | None = None) -> BuildResult:
     """Compile and, when there are no errors, write the output folder atomically."""
     result = compile_model(model_dir, target_names)
-    if not result.ok:
-        return result
+    if result.ok:
+        write_result(result, model_dir, out, target_names)
+    return result
+
+
+def write_result(
+    result: BuildResult, model_dir: Path, out: Path | None = None, target_names: list[str] | None = None
+) -> None:
+    """Write a successful compilation (and its manifest) to the output folder atomically."""
     out = out or default_out(model_dir)
     keep: dict[str, bytes] = {}
     if target_names:  # a partial build keeps the other targets' files from the last build
@@ -168,7 +175,6 @@ def build(model_dir: Path, out: Path | None = None, target_names: list[str] | No
     files = dict(result.files)
     files[MANIFEST] = manifest_text(result, model_dir)
     write_atomically(out, files, keep)
-    return result
 
 
 def shown(path: Path) -> str:

@@ -134,7 +134,7 @@ def check(
         d.is_error and d.code != "KD302" for d in result.diagnostics
     ):
         if any(d.code == "KD302" for d in result.diagnostics):
-            b.build(model_dir, out)
+            b.write_result(result, model_dir, out)
             result.diagnostics.items = [d for d in result.diagnostics if d.code != "KD302"]
             typer.echo(f"rebuilt {b.shown(out or b.default_out(model_dir))}", err=True)
     report(result.diagnostics, result.sources, fmt)

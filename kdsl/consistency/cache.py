@@ -41,11 +41,15 @@ def cache_dir() -> Path | None:
 
 @lru_cache(maxsize=1)
 def code_version() -> str:
-    """A hash of the readers' own code, so that a changed reader never meets an old reading."""
-    here = Path(__file__).parent
+    """A hash of kdsl's own code, so that a changed reader never meets an old reading.
+
+    The whole package is hashed (a few milliseconds), not only the readers: a reading such as
+    the OWL → PDDL comparison depends on code in other stages too.
+    """
+    package = Path(__file__).resolve().parent.parent
     h = hashlib.sha256()
-    for p in sorted(here.glob("read_*.py")) + [here / "inventory.py"]:
-        h.update(p.read_bytes())
+    for p in sorted(package.rglob("*.py")):
+        h.update(p.relative_to(package).as_posix().encode("utf-8") + b"\0" + p.read_bytes())
     return h.hexdigest()[:16]
 
 
