@@ -107,6 +107,35 @@ def default_out(model_dir: Path) -> Path:
     return (model_dir if model_dir.is_dir() else model_dir.parent) / "generated"
 
 
+class OutputFolderError(Exception):
+    """The output folder cannot be replaced without losing files that are not kdsl's."""
+
+
+def ensure_replaceable(out: Path, model_files: list[Path]) -> None:
+    """Refuse an output folder whose replacement would destroy anything but a previous build.
+
+    The build replaces the whole folder, so it must be new, empty, or a folder kdsl wrote
+    (it holds a manifest.json), and it must not hold any file of the model itself.
+    """
+    if out.exists() and not out.is_dir():
+        raise OutputFolderError(f"{display_path(out)} is a file, not a folder")
+    real = out.resolve()
+    for f in model_files:
+        try:
+            f.resolve().relative_to(real)
+        except ValueError:
+            continue
+        raise OutputFolderError(
+            f"{display_path(out)} holds the model file {display_path(f)}; the output folder is replaced "
+            "whole on every build, so it must be a folder of its own (the default is MODEL_DIR/generated)"
+        )
+    if out.is_dir() and any(out.iterdir()) and not (out / MANIFEST).is_file():
+        raise OutputFolderError(
+            f"{display_path(out)} is not empty and was not written by kdsl (it has no {MANIFEST}); "
+            "choose a new or empty folder, since a build replaces the folder's whole content"
+        )
+
+
 def write_atomically(out: Path, files: dict[str, str], keep: dict[str, bytes] | None = None) -> None:
     """Write ``files`` (and ``keep``, bytes of files carried over) as the new content of ``out``.
 
@@ -157,8 +186,12 @@ def build(model_dir: Path, out: Path | None = None, target_names: list[str] | No
 def write_result(
     result: BuildResult, model_dir: Path, out: Path | None = None, target_names: list[str] | None = None
 ) -> None:
-    """Write a successful compilation (and its manifest) to the output folder atomically."""
+    """Write a successful compilation (and its manifest) to the output folder atomically.
+
+    Raises OutputFolderError, before writing anything, when the folder is not safe to replace.
+    """
     out = out or default_out(model_dir)
+    ensure_replaceable(out, result.model_files)
     keep: dict[str, bytes] = {}
     if target_names:  # a partial build keeps the other targets' files from the last build
         selected = set(target_names)

@@ -79,7 +79,7 @@ def _root(
     """kdsl compiles the knowledge model of a robot work cell into every representation it needs."""
 
 
-ModelDir = typer.Argument(..., help="The model folder (holding model.kdsl or model.yaml), or a model file.")
+ModelDir = typer.Argument(..., metavar="MODEL_DIR", help="The model folder (holding model.kdsl or model.yaml), or a model file.")
 FormatOpt = typer.Option(Format.text, "--format", help="How to print diagnostics: text or json.")
 
 
@@ -101,6 +101,9 @@ def build(
         names = ", ".join(b.targets())
         fail_usage(f"unknown target {e.args[0]}; the targets are: {names}")
         return
+    except b.OutputFolderError as e:
+        fail_usage(f"refusing to write the output: {e}")
+        return
     except OSError as e:
         fail_usage(f"cannot write the output: {e}")
         return
@@ -109,7 +112,10 @@ def build(
         raise typer.Exit(failure_code(result.diagnostics, result.entry is not None))
     if fmt is Format.text:
         dest = out or b.default_out(model_dir)
-        typer.echo(f"wrote {len(result.files) + 1} files to {b.shown(dest)}", err=True)
+        written = [p for p in result.files if not target or result.owners.get(p) in target]
+        kept = len(result.files) - len(written)
+        note = f" (kept {kept} files of the other targets)" if kept else ""
+        typer.echo(f"wrote {len(written)} files and the manifest to {b.shown(dest)}{note}", err=True)
 
 
 @app.command()
@@ -134,7 +140,12 @@ def check(
         d.is_error and d.code != "KD302" for d in result.diagnostics
     ):
         if any(d.code == "KD302" for d in result.diagnostics):
-            b.write_result(result, model_dir, out)
+            try:
+                b.write_result(result, model_dir, out)
+            except b.OutputFolderError as e:
+                fail_usage(f"refusing to write the output: {e}")
+            except OSError as e:
+                fail_usage(f"cannot write the output: {e}")
             result.diagnostics.items = [d for d in result.diagnostics if d.code != "KD302"]
             typer.echo(f"rebuilt {b.shown(out or b.default_out(model_dir))}", err=True)
     report(result.diagnostics, result.sources, fmt)

@@ -25,7 +25,7 @@ def default_url(model_dir: Path) -> str:
 
 @db_app.command("load")
 def load(
-    model_dir: Path = typer.Argument(..., help="The model folder (holding model.kdsl or model.yaml), or a model file."),
+    model_dir: Path = typer.Argument(..., metavar="MODEL_DIR", help="The model folder (holding model.kdsl or model.yaml), or a model file."),
     scenario: str = typer.Option(..., "--scenario", "-s", help="The scenario whose world to load."),
     db: Optional[str] = typer.Option(
         None,

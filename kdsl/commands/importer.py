@@ -34,7 +34,7 @@ def _scenario_name(path: Path) -> str:
 
 @import_app.command("xml")
 def import_xml_command(
-    file: Path = typer.Argument(..., help="The XML instance document (NIST kittingInstances*.xml style)."),
+    file: Path = typer.Argument(..., metavar="FILE", help="The XML instance document (NIST kittingInstances*.xml style)."),
     model_dir: Path = typer.Option(..., "--model", help="The model whose classes the document must fit."),
     fmt: OutFormat = typer.Option(OutFormat.dsl, "--format", help="Write the scenario in the DSL or in YAML."),
     scenario: Optional[str] = typer.Option(None, "--scenario", help="Name of the scenario (default: from the file name)."),

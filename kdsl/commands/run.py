@@ -15,7 +15,7 @@ from typing import Optional
 
 import typer
 
-ModelDir = typer.Argument(..., help="The model folder (holding model.kdsl or model.yaml), or a model file.")
+ModelDir = typer.Argument(..., metavar="MODEL_DIR", help="The model folder (holding model.kdsl or model.yaml), or a model file.")
 ScenarioOpt = typer.Option(..., "--scenario", "-s", help="The scenario to plan for.")
 PlannerOpt = typer.Option("enhsp", "--planner", help="The unified-planning engine (ENHSP needs Java).")
 TimeoutOpt = typer.Option(60.0, "--timeout", help="Seconds the planner may take.")
