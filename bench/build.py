@@ -2,7 +2,9 @@
 
     python bench/build.py [MODEL_DIR] [--repeat N]
 
-Prints a table of the median wall time and the median CPU time per stage over N runs
+Stages: parse (reading, parsing and import resolution of every model file), check (the
+semantic rules), then one row per emitter. Prints a table of the median wall time per stage
+and the median wall and CPU time of the whole build over N runs
 (the first, cold run — grammar compilation, template loading — is reported separately).
 """
 

@@ -57,7 +57,7 @@ def compile_model(model_dir: Path, target_names: list[str] | None = None) -> Bui
     t0 = time.perf_counter()
     loaded = load_model(model_dir)
     result = BuildResult(loaded.model, loaded.diagnostics, loaded.sources, model_files=loaded.files, entry=loaded.entry)
-    result.timings["load"] = time.perf_counter() - t0
+    result.timings["parse"] = time.perf_counter() - t0  # reading, parsing, imports, assembly
     if loaded.model is None or loaded.diagnostics.has_errors:
         return result
     t0 = time.perf_counter()
