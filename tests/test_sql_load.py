@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import shutil
+import uuid
 from pathlib import Path
 
 import pytest
@@ -164,6 +165,110 @@ def test_a_schema_of_another_model_version_is_refused(target: Target, cell, tmp_
     replaced = _load(other, "chain", target.url, replace=True)
     assert replaced.created
     assert "hasSku_Code" in [r[0] for r in _columns(target, "Sku")]
+
+
+def _fail_in_schema(build, t: Target) -> dict[str, str]:
+    """The build's files with the schema script broken just before its views."""
+    key = f"sql/{t.dialect}/schema.sql"
+    text = build.files[key]
+    cut = text.index("CREATE VIEW")
+    again = f"CREATE TABLE {t.q('DataThing')} ({t.q('x')} INTEGER);\n"  # it exists by then
+    return {**build.files, key: text[:cut] + again + text[cut:]}
+
+
+@pytest.mark.parametrize("breaks", ["world", "schema"])
+def test_a_replace_failing_midway_leaves_the_old_schema_and_world(target: Target, cell, tmp_path, breaks):
+    """--replace too is all or nothing: on MySQL, where DDL commits, the old tables stay until
+    the new schema and world have loaded."""
+    _load(cell, "chain", target.url)
+    before = target.dump()
+    other = compile_model(_other_version(tmp_path), ["sql"])
+    files = _fail_midway(other, target, "chain") if breaks == "world" else _fail_in_schema(other, target)
+    with pytest.raises(DbError) as info:
+        _load(other, "chain", target.url, files=files, replace=True)
+    assert "failed at line" in info.value.message
+    assert ("schema.sql" if breaks == "schema" else "chain-world.sql") in info.value.message
+    assert info.value.hint == "the database is unchanged"
+    assert target.dump() == before
+    assert _scratch_databases(target) == []
+    assert not _load(cell, "chain", target.url).created  # still this model's schema, loadable as before
+
+
+def test_a_replace_holds_exactly_the_new_schema_with_working_views(target: Target, cell, tmp_path):
+    _load(cell, "chain", target.url)
+    other = compile_model(_other_version(tmp_path), ["sql"])
+    assert _load(other, "empty", target.url, replace=True).created
+    listed = target.execute(f"SELECT {target.q('name')} FROM {target.q('_kdsl_object')}")
+    assert target.tables() == sorted(r[0] for r in listed)
+    assert _scratch_databases(target) == []
+    view = f"SELECT COUNT(*) FROM {target.q('ComposedPose')}"
+    assert target.execute(view) == [(1,)]  # the views read the new tables
+    _load(other, "chain", target.url)
+    assert target.execute(view)[0][0] > 1
+
+
+def test_mariadb_replace_without_the_right_to_create_databases_is_refused(mysql_target: Target, cell, tmp_path):
+    """--replace on MySQL needs a scratch database; a user who may not create one is told so,
+    and the database is left as it was."""
+    import pymysql
+    from sqlalchemy.engine import make_url
+
+    t = mysql_target
+    _load(cell, "chain", t.url)
+    before = t.dump()
+    url = make_url(t.url)
+    user = f"kdsl_t_{uuid.uuid4().hex[:8]}"
+    t.execute(f"CREATE USER '{user}'@'%' IDENTIFIED BY 'pw'")
+    try:
+        t.execute(f"GRANT ALL PRIVILEGES ON `{url.database}`.* TO '{user}'@'%'")
+        other = compile_model(_other_version(tmp_path), ["sql"])
+        limited = url.set(username=user, password="pw").render_as_string(hide_password=False)
+        with pytest.raises(DbError) as info:
+            _load(other, "chain", limited, replace=True)
+        assert "scratch database" in info.value.message
+        assert (info.value.hint or "").startswith("the database is unchanged")
+        assert t.dump() == before
+    finally:
+        try:
+            t.execute(f"DROP USER '{user}'@'%'")
+        except pymysql.err.MySQLError:
+            pass
+
+
+def test_mariadb_replace_failing_after_the_swap_says_so(mysql_target: Target, cell, tmp_path, monkeypatch):
+    """The one step after the atomic swap — creating the views — failing: the hint tells what
+    the database then holds, not that it is unchanged."""
+    from kdsl.db import swap
+    from kdsl.db.steps import Failed
+
+    t = mysql_target
+    _load(cell, "chain", t.url)
+    other = compile_model(_other_version(tmp_path), ["sql"])
+    calls = []
+    real = swap.run
+
+    def run(conn, db, statements, script):
+        calls.append(statements)
+        if len(calls) == 3:  # schema and world in the scratch database, then the views
+            raise Failed(script, statements[0], RuntimeError("no views today"))
+        real(conn, db, statements, script)
+
+    monkeypatch.setattr(swap, "run", run)
+    with pytest.raises(DbError) as info:
+        _load(other, "chain", t.url, replace=True)
+    assert all(st.text.startswith("CREATE VIEW") for st in calls[2])
+    assert "views are missing" in (info.value.hint or "") and "unchanged" not in (info.value.hint or "")
+    assert "hasSku_Code" in [r[0] for r in _columns(t, "Sku")]  # the new tables are in
+    assert "ComposedPose" not in t.tables()
+    assert _scratch_databases(t) == []
+
+
+def _scratch_databases(t: Target) -> list[str]:
+    """MySQL: the scratch databases a --replace of ``t`` made, if any is left."""
+    if t.dialect != "mysql":
+        return []
+    name = t.execute("SELECT DATABASE()")[0][0]
+    return [r[0] for r in t.execute("SHOW DATABASES") if r[0] != name and r[0].startswith(name)]
 
 
 def test_a_doc_change_keeps_the_schema_version(target: Target, cell, tmp_path):

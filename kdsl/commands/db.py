@@ -34,7 +34,8 @@ def load(
         "(default: the SQLite file MODEL_DIR/.kdsl/world.sqlite).",
     ),
     replace: bool = typer.Option(
-        False, "--replace", help="If the database holds kdsl tables of another model version, drop them first."
+        False, "--replace", help="If the database holds kdsl tables of another model version, replace them "
+        "(the old ones go only once the new schema and world have loaded)."
     ),
     fmt: str = typer.Option("text", "--format", help="How to print diagnostics: text or json."),
 ) -> None:
@@ -79,6 +80,8 @@ def load(
             f"{what} scenario {loaded.scenario} ({loaded.objects} objects, {loaded.rows} rows) into {loaded.url}",
             err=True,
         )
+    for note in loaded.notes:
+        typer.echo(f"note: {note}", err=True)
 
 
 def register(app: typer.Typer) -> None:

@@ -9,9 +9,11 @@ The loader runs the very scripts ``kdsl build`` writes (``sql/<dialect>/schema.s
   (KD502) unless ``replace`` asks to drop kdsl's own tables first;
 * on SQLite and PostgreSQL, DDL is transactional: schema and world go in one transaction,
   so a failure leaves the database exactly as it was;
-* MySQL commits at every CREATE, so there the schema is created in a step of its own and,
-  if creating it or loading the world then fails, the tables this run created are dropped
-  again; the world itself is still one transaction;
+* MySQL commits at every CREATE, so there a first load creates the schema in a step of its
+  own and, if creating it or loading the world then fails, drops the tables it created
+  again; the world itself is still one transaction. ``replace`` builds the new schema and
+  world in a scratch database and, once they have loaded, swaps the tables in with one
+  ``RENAME TABLE`` (atomic): a failure before it leaves the old tables untouched;
 * before committing, every foreign key is verified with a query (MySQL cannot defer its
   checks, so the rows of a reference cycle go in with checks off; this catches any
   dangling name among them, and gives a readable message on every database).
@@ -20,12 +22,13 @@ The loader runs the very scripts ``kdsl build`` writes (``sql/<dialect>/schema.s
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Iterable
 
 import sqlalchemy as sa
 from sqlalchemy.engine import Connection
 
 from kdsl.db.connect import Database, DbError, explain, message, open_database
+from kdsl.db.steps import Failed, Paths, run, unique, verify
+from kdsl.db.swap import replace_by_swap
 from kdsl.emit.sql import SqlEmitter
 from kdsl.emit.sql.statements import Statement, split
 from kdsl.emit.sql.views import VIEW_NAMES
@@ -41,6 +44,7 @@ class LoadResult:
     created: bool  # the schema was created by this load
     objects: int
     rows: int
+    notes: tuple[str, ...] = ()  # what the user should know besides (leftovers)
 
 
 @dataclass
@@ -50,15 +54,11 @@ class _State:
     names: tuple[str, ...] = ()  # tables and views found that kdsl would create
 
 
-class _Failed(Exception):
-    def __init__(self, script: str, statement: Statement, error: BaseException) -> None:
-        self.script, self.statement, self.error = script, statement, error
-
-
 def load_world(
     rel: Relational, files: dict[str, str], scenario: str, url: str, replace: bool = False
 ) -> LoadResult:
-    """Load ``scenario`` into the database at ``url``; raises DbError, leaving it unchanged."""
+    """Load ``scenario`` into the database at ``url``. Raises DbError, leaving the database
+    unchanged; in the rare case where that could not be done, its hint says what it holds."""
     db = open_database(url)
     d = db.dialect
     schema_path, world_path = f"sql/{d.name}/schema.sql", f"sql/{d.name}/{scenario}-world.sql"
@@ -86,15 +86,19 @@ def load_world(
                 )
             drop = state.kind in ("other", "incomplete")
             created = state.kind != "current"
+            paths = (schema_path, world_path)
+            notes: tuple[str, ...] = ()
             if d.transactional_ddl:
-                _in_one_transaction(conn, db, rel, schema if created else [], world, drop, (schema_path, world_path))
+                _in_one_transaction(conn, db, rel, schema if created else [], world, drop, paths)
+            elif drop:
+                notes = replace_by_swap(conn, db, rel, schema, world, paths)
             else:
-                _in_steps(conn, db, rel, schema if created else [], world, drop, (schema_path, world_path))
-    except _Failed as f:
+                _in_steps(conn, db, rel, schema if created else [], world, paths)
+    except Failed as f:
         where = f" at line {f.statement.line} of {f.script}" if f.statement.line else ""
         raise DbError(
             f"loading scenario {scenario} into {db.shown} failed{where}: {message(f.error)}",
-            hint="the database is unchanged",
+            hint=f.outcome,
         ) from None
     except DbError:
         raise
@@ -103,10 +107,7 @@ def load_world(
     finally:
         db.engine.dispose()
     w = world_rows(rel, next(s for s in rel.model.scenarios if s.name == scenario))
-    return LoadResult(db.shown, d.name, scenario, created, w.objects, len(w.rows))
-
-
-Paths = tuple[str, str]  # the schema script and the world script, for messages
+    return LoadResult(db.shown, d.name, scenario, created, w.objects, len(w.rows), notes)
 
 
 def _in_one_transaction(
@@ -115,71 +116,47 @@ def _in_one_transaction(
     with conn.begin():
         if drop:
             _drop(conn, db, rel)
-        _run(conn, db, schema, paths[0])
-        _run(conn, db, world, paths[1])
-        _verify(conn, db, rel, paths[1])
+        run(conn, db, schema, paths[0])
+        run(conn, db, world, paths[1])
+        verify(conn, db, rel, paths[1])
 
 
 def _in_steps(
-    conn: Connection, db: Database, rel: Relational, schema: list[Statement], world: list[Statement], drop: bool, paths: Paths
+    conn: Connection, db: Database, rel: Relational, schema: list[Statement], world: list[Statement], paths: Paths
 ) -> None:
-    """MySQL: DDL commits, so the schema is its own step, undone by hand if anything fails."""
-    if drop:
-        _drop(conn, db, rel)
-        conn.commit()
+    """MySQL, an empty database or this model's schema: DDL commits, so the schema is its own
+    step, undone by hand if anything fails."""
     if schema:
         try:
-            _run(conn, db, schema, paths[0])
+            run(conn, db, schema, paths[0])
             conn.commit()
-        except BaseException:
-            conn.rollback()
-            _undo(conn, db, rel)
+        except BaseException as e:
+            _undo(conn, db, rel, e if isinstance(e, Failed) else None)
             raise
     try:
         with conn.begin():
-            _run(conn, db, world, paths[1])
-            _verify(conn, db, rel, paths[1])
-    except BaseException:
+            run(conn, db, world, paths[1])
+            verify(conn, db, rel, paths[1])
+    except BaseException as e:
         if schema:  # this run created the schema: take it away again
-            _undo(conn, db, rel)
+            _undo(conn, db, rel, e if isinstance(e, Failed) else None)
         raise
 
 
-def _undo(conn: Connection, db: Database, rel: Relational) -> None:
-    if conn.in_transaction():
-        conn.rollback()
-    _drop(conn, db, rel, current_only=True)
-    conn.commit()
-
-
-def _run(conn: Connection, db: Database, statements: list[Statement], script: str) -> None:
-    # The DB-API cursor, without parameters: no driver reads '%' in a literal as a placeholder.
-    cursor = conn.connection.cursor()
+def _undo(conn: Connection, db: Database, rel: Relational, failed: Failed | None) -> None:
+    """Drop the tables this load created; if that fails too, the failure's hint says so."""
     try:
-        for s in statements:
-            try:
-                cursor.execute(s.text)
-            except db.dbapi_error as e:
-                raise _Failed(script, s, e) from None
-    finally:
-        cursor.close()
-
-
-def _verify(conn: Connection, db: Database, rel: Relational, script: str) -> None:
-    """Every foreign-key value names a row of its target (MySQL loads cycles unchecked)."""
-    q = db.dialect.ident
-    for fk in rel.foreign_keys:
-        sql = (
-            f"SELECT c.{q(fk.column)} FROM {q(fk.table)} c WHERE c.{q(fk.column)} IS NOT NULL AND NOT EXISTS "
-            f"(SELECT 1 FROM {q(fk.target)} t WHERE t.{q(fk.target_column)} = c.{q(fk.column)})"
+        if conn.in_transaction():
+            conn.rollback()
+        _drop(conn, db, rel, current_only=True)
+        conn.commit()
+    except (sa.exc.SQLAlchemyError, db.dbapi_error) as e:
+        if failed is None:
+            raise
+        failed.outcome = (
+            f"the tables this load created could not all be dropped again ({message(getattr(e, 'orig', None) or e)}): "
+            "the database holds an unfinished kdsl schema; load again with --replace"
         )
-        dangling = conn.exec_driver_sql(sql).first()
-        if dangling is not None:
-            raise _Failed(
-                script,
-                Statement(sql, 0),
-                DbError(f"{fk.table}.{fk.column} names '{dangling[0]}', which is no {fk.target}"),
-            )
 
 
 def _drop(conn: Connection, db: Database, rel: Relational, current_only: bool = False) -> None:
@@ -195,9 +172,9 @@ def _drop(conn: Connection, db: Database, rel: Relational, current_only: bool = 
     tables = [n for n, k in names if k == "table"]
     for s in d.defer_on:
         conn.exec_driver_sql(s)
-    for v in _unique(reversed(views)):
+    for v in unique(reversed(views)):
         conn.exec_driver_sql(f"DROP VIEW IF EXISTS {d.ident(v)}")
-    for t in _unique(reversed(tables)):
+    for t in unique(reversed(tables)):
         conn.exec_driver_sql(d.drop_table.format(name=d.ident(t)))
     for s in d.defer_off:
         conn.exec_driver_sql(s)
@@ -220,16 +197,6 @@ def _inspect(conn: Connection, rel: Relational, want: str) -> _State:
     if clash:
         return _State("foreign", names=clash)
     return _State("empty")
-
-
-def _unique(names: Iterable[str]) -> list[str]:
-    seen: set[str] = set()
-    out = []
-    for n in names:
-        if n not in seen:
-            seen.add(n)
-            out.append(n)
-    return out
 
 
 __all__ = ["DbError", "LoadResult", "load_world"]
