@@ -20,6 +20,7 @@ from kdsl.diagnostics import Diagnostics, SourceCache
 from kdsl.emit.base import Emitter, finish, targets
 from kdsl.frontend.files import display_path
 from kdsl.frontend.loader import load_model
+from kdsl.gcpause import gc_paused
 
 MANIFEST = "manifest.json"
 
@@ -50,6 +51,7 @@ def select_targets(names: list[str] | None) -> dict[str, Emitter]:
     return {n: t for n, t in all_targets.items() if n in names}
 
 
+@gc_paused()  # a build's objects live until it ends: collecting them is wasted time
 def compile_model(model_dir: Path, target_names: list[str] | None = None) -> BuildResult:
     """Everything but writing: returns the files each target would write, or the diagnostics."""
     from kdsl.check import check_model
