@@ -86,9 +86,14 @@ class ToIR(Transformer):
     """Builds IR from one file's tree; problems of shape go to ``diags``."""
 
     def __init__(self, file: str, diags: Diagnostics) -> None:
-        super().__init__()
+        super().__init__(visit_tokens=False)  # no method is named after a terminal
         self.file = file
         self.diags = diags
+
+    def _transform_tree(self, tree: Tree):
+        """Transform the children, then the node: lark's walk without its generator per node."""
+        children = [self._transform_tree(c) if isinstance(c, Tree) else c for c in tree.children]
+        return self._call_userfunc(tree, children)
 
     def _call_userfunc(self, tree: Tree, new_children: list | None = None):
         """Call the rule's method as ``f(meta, children)``.
