@@ -18,7 +18,7 @@ import xmlschema
 
 from kdsl.build import compile_model
 from kdsl.diagnostics import Diagnostics
-from kdsl.emit.xml_world import place_world, world_element
+from kdsl.emit.xml_world import place_world
 from kdsl.emit.xsd import XsdEmitter
 from kdsl.frontend.loader import load_model
 from kdsl.lower.xml_model import XmlModel
@@ -131,7 +131,7 @@ def test_what_is_refused_would_not_validate(tmp_path: Path, body: str) -> None:
     model = load(tmp_path, world(body))
     xm = XmlModel(model)
     placement = place_world(xm, model.scenarios[0].world)
-    document = XsdEmitter().render("world.xml.j2", comment="", schema="", root=world_element(xm, placement.root))
+    document = XsdEmitter().world_text(xm, placement.root, comment="", schema="")
     schema = xmlschema.XMLSchema(XsdEmitter().schema_text(xm))
     assert not schema.is_valid(document)
 

@@ -10,6 +10,7 @@ declared class fits it most closely and still has room (a ``Robot`` into ``Robot
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Iterator
 
 from markupsafe import Markup
 
@@ -26,6 +27,33 @@ class Element:
     xsi_type: str | None = None
     text: Markup | None = None
     children: list["Element"] = field(default_factory=list)
+
+
+@dataclass(frozen=True)
+class Line:
+    """View of one line of a world document: an element with its text on one line, or the
+    start or end tag of an element whose children follow on lines of their own."""
+
+    kind: str  # "text" (<tag>text</tag>), "start" or "end"
+    indent: str
+    tag: str
+    xsi_type: str | None = None
+    text: Markup | None = None
+
+
+def lines(element: Element, indent: str) -> Iterator[Line]:
+    """The lines of ``element`` and everything in it, children indented two spaces deeper.
+
+    The template loops over these instead of calling a macro per element: a world holds
+    thousands of elements, and a Jinja macro call costs more than laying out its line.
+    """
+    if element.text is not None:
+        yield Line("text", indent, element.tag, element.xsi_type, element.text)
+        return
+    yield Line("start", indent, element.tag, element.xsi_type)
+    for child in element.children:
+        yield from lines(child, indent + "  ")
+    yield Line("end", indent, element.tag)
 
 
 @dataclass

@@ -31,7 +31,7 @@ from kdsl.diagnostics import Diagnostics
 from kdsl.emit.base import Emitter, format_number, register
 from kdsl.emit.xml_check import check_xml
 from kdsl.emit.xml_text import comment_text, doc_lines
-from kdsl.emit.xml_world import place_world, world_element
+from kdsl.emit.xml_world import lines, place_world, world_element
 from kdsl.lower.xml_model import NAME_ELEMENT, XmlModel, type_name
 
 _FACETS = {">": "minExclusive", ">=": "minInclusive", "<": "maxExclusive", "<=": "maxInclusive"}
@@ -99,13 +99,20 @@ class XsdEmitter(Emitter):
             placement = place_world(xm, scenario.world)
             if placement.root is None or placement.unplaced:
                 continue
-            out[world_path(scenario)] = self.render(
-                "world.xml.j2",
-                comment=comment_text(f"World of scenario {scenario.name}" + (f": {scenario.doc}" if scenario.doc else "")),
-                schema=schema_rel,
-                root=world_element(xm, placement.root),
-            )
+            comment = comment_text(f"World of scenario {scenario.name}" + (f": {scenario.doc}" if scenario.doc else ""))
+            out[world_path(scenario)] = self.world_text(xm, placement.root, comment, schema_rel)
         return out
+
+    def world_text(self, xm: XmlModel, root: ir.Instance, comment: str, schema: str) -> str:
+        """The XML document of a placed world (``root`` holds every other instance)."""
+        element = world_element(xm, root)
+        return self.render(
+            "world.xml.j2",
+            comment=comment,
+            schema=schema,
+            root=element,
+            lines=[line for child in element.children for line in lines(child, "  ")],
+        )
 
     # ------------------------------------------------------------ the schema
     def schema_text(self, xm: XmlModel) -> str:
