@@ -9,7 +9,7 @@ from kdsl import ir
 from kdsl.diagnostics import Diagnostic, Diagnostics
 from kdsl.emit.base import Emitter, register
 from kdsl.emit.sql.dialects import DIALECTS, Dialect
-from kdsl.emit.sql.views import VIEW_NAMES, pose_view, schema_view, world_view
+from kdsl.emit.sql.views import VIEW_NAMES, RowInserts, pose_view, schema_view, world_view
 from kdsl.lower.pose_names import pose_names
 from kdsl.lower.relational import Relational, lower
 from kdsl.lower.sql_names import check_names
@@ -58,8 +58,9 @@ class SqlEmitter(Emitter):
         for d in DIALECTS.values():
             schema = self.schema(rel, d)
             out[f"sql/{d.name}/schema.sql"] = schema.text
+            insert = RowInserts(d)  # the worlds share most row shapes and values
             for world in worlds:
-                out[f"sql/{d.name}/{world.scenario}-world.sql"] = self.world(rel, d, world, schema.hash)
+                out[f"sql/{d.name}/{world.scenario}-world.sql"] = self.world(rel, d, world, schema.hash, insert)
         return out
 
     def schema(self, rel: Relational, d: Dialect) -> Schema:
@@ -71,8 +72,8 @@ class SqlEmitter(Emitter):
         digest = schema_hash(body)
         return Schema(self.render("schema.sql.j2", **schema_view(rel, d, poses, name, digest)), digest)
 
-    def world(self, rel: Relational, d: Dialect, world: World, digest: str) -> str:
-        return self.render("world.sql.j2", **world_view(rel, d, world, digest))
+    def world(self, rel: Relational, d: Dialect, world: World, digest: str, insert: RowInserts | None = None) -> str:
+        return self.render("world.sql.j2", **world_view(rel, d, world, digest, insert))
 
 
 def model_name(model: ir.Model) -> str:

@@ -126,8 +126,36 @@ def insert_view(d: Dialect, table: str, columns: tuple[str, ...], values: tuple[
     )
 
 
-def _row(d: Dialect, row: Row) -> InsertView:
-    return insert_view(d, row.table, row.columns, row.values)
+class RowInserts:
+    """The INSERT views of a world's rows in one dialect, each quoted part written once.
+
+    A world's thousands of rows have a few dozen shapes (a table and its columns) and repeat
+    many values (names, coordinates, 0 and 1), so the quoted table and column list of each
+    shape and the literal of each value are kept. Values are keyed with their type:
+    ``True == 1`` but their literals differ; equal decimals have one literal
+    (``format_number`` writes 1.50 and 1.5 alike).
+    """
+
+    def __init__(self, d: Dialect) -> None:
+        self.d = d
+        self._heads: dict[tuple[str, tuple[str, ...]], tuple[str, str]] = {}
+        self._literals: dict[tuple[type, object], str] = {}
+
+    def __call__(self, row: Row) -> InsertView:
+        head = self._heads.get((row.table, row.columns))
+        if head is None:
+            head = self._heads[(row.table, row.columns)] = (
+                self.d.ident(row.table),
+                ", ".join(self.d.ident(c) for c in row.columns),
+            )
+        return InsertView(head[0], head[1], ", ".join([self._literal(v) for v in row.values]))
+
+    def _literal(self, value: object) -> str:
+        key = (type(value), value)
+        text = self._literals.get(key)
+        if text is None:
+            text = self._literals[key] = self.d.literal(value)
+        return text
 
 
 def schema_view(rel: Relational, d: Dialect, poses: dict | None, model_name: str, schema_hash: str | None) -> dict:
@@ -155,10 +183,12 @@ def schema_view(rel: Relational, d: Dialect, poses: dict | None, model_name: str
     }
 
 
-def world_view(rel: Relational, d: Dialect, world: World, schema_hash: str) -> dict:
+def world_view(rel: Relational, d: Dialect, world: World, schema_hash: str, insert: RowInserts | None = None) -> dict:
+    """The view of a world script; ``insert`` may be shared by the worlds of one dialect."""
     clear = [d.ident(t.name) for t in reversed(rel.tables) if t.kind in ("class", "link")]
+    insert = insert or RowInserts(d)
     groups = [
-        {"objects": comment(", ".join(g.objects)), "cyclic": g.cyclic, "rows": [_row(d, r) for r in g.rows]}
+        {"objects": comment(", ".join(g.objects)), "cyclic": g.cyclic, "rows": [insert(r) for r in g.rows]}
         for g in world.groups
     ]
     return {
@@ -168,7 +198,7 @@ def world_view(rel: Relational, d: Dialect, world: World, schema_hash: str) -> d
         "stamp": insert_view(d, WORLD_TABLE, ("scenario", "schema_hash"), (world.scenario, schema_hash)),
         "clear": clear,
         "groups": groups,
-        "links": [_row(d, r) for r in world.links],
+        "links": [insert(r) for r in world.links],
         "counts": {"objects": world.objects, "rows": len(world.rows)},
     }
 
