@@ -4,12 +4,18 @@ The IR keeps one span per node (a definition's name, a whole literal); a diagnos
 a parameter type or the second argument of a literal should point at exactly that name.
 The locator finds it by re-tokenizing the node's source lines (strings and comments are
 single tokens, so a word inside them never matches) and falls back to the node's span.
+Each line is tokenized once and indexed by token text, so a search goes straight to the
+next occurrence of the name (a binary search in that name's columns): finding the names of
+every term of a relation written on one long line, or the class after each of thousands of
+objects listed on one line, costs no rescan of the line.
 """
 
 from __future__ import annotations
 
 import re
+from bisect import bisect_left
 from functools import lru_cache
+from operator import itemgetter
 
 from kdsl.diagnostics import SourceCache
 from kdsl.ir import Span
@@ -23,6 +29,7 @@ _TOKEN = re.compile(
 )
 
 Token = tuple[int, int, str]  # line, column (1-based), text
+_COLUMN = itemgetter(0)
 
 
 @lru_cache(maxsize=4096)
@@ -30,23 +37,48 @@ def _line_tokens(text: str) -> tuple[tuple[int, str], ...]:
     return tuple((m.start() + 1, m.group()) for m in _TOKEN.finditer(text))
 
 
+@lru_cache(maxsize=4096)
+def _line_index(text: str) -> dict[str, list[int]]:
+    """The columns of each token of the line, by its text, in order."""
+    index: dict[str, list[int]] = {}
+    for col, tok in _line_tokens(text):
+        index.setdefault(tok, []).append(col)
+    return index
+
+
 class Locator:
     """Finds names in the source text of the model's files."""
 
     def __init__(self, sources: SourceCache | None = None) -> None:
         self.sources = sources or SourceCache()
+        self.looked_at = 0  # lines and tokens looked at by searches: what they cost, for the tests
 
     def _tokens(self, file: str, line: int) -> tuple[tuple[int, str], ...]:
         text = self.sources.line(file, line)
         return _line_tokens(text) if text is not None else ()
 
+    def _find(self, file: str, start: tuple[int, int], stop: tuple[int, int], wanted: str) -> tuple[int, int] | None:
+        """Where the first token ``wanted`` from ``start`` (inclusive) to ``stop`` (exclusive) is."""
+        for line in range(start[0], stop[0] + 1):
+            self.looked_at += 1
+            text = self.sources.line(file, line)
+            cols = _line_index(text).get(wanted) if text is not None else None
+            if not cols:
+                continue
+            i = bisect_left(cols, start[1]) if line == start[0] else 0
+            if i < len(cols):
+                return (line, cols[i]) if (line, cols[i]) < stop else None
+        return None
+
     def _stream(self, file: str, start: tuple[int, int], stop: tuple[int, int]):
         """Tokens from ``start`` (line, col; inclusive) to ``stop`` (exclusive)."""
         line = start[0]
         while line <= stop[0]:
-            for col, text in self._tokens(file, line):
-                if (line, col) < start:
-                    continue
+            toks = self._tokens(file, line)
+            i = bisect_left(toks, start[1], key=_COLUMN) if line == start[0] else 0
+            for j in range(i, len(toks)):  # by index: a slice would copy the rest of the line
+                col, text = toks[j]
+                self.looked_at += 1
                 if (line, col) >= stop:
                     return
                 yield line, col, text
@@ -82,15 +114,13 @@ class Locator:
         if after is not None and after.end_line is not None and after.end_column is not None:
             start = max(start, (after.end_line, after.end_column))
         out: list[Span | None] = []
-        stream = self._stream(span.file, start, stop)
         for wanted in names:
-            for ln, col, text in stream:
-                if text == wanted:
-                    out.append(self._span(span.file, ln, col, text))
-                    break
-            else:
-                out.append(span)
-                stream = iter(())
+            at = self._find(span.file, start, stop, wanted)
+            if at is None:  # not found: neither are the names after it
+                out.extend([span] * (len(names) - len(out)))
+                break
+            out.append(self._span(span.file, at[0], at[1], wanted))
+            start = (at[0], at[1] + 1)
         return out
 
     def after_keyword(self, span: Span | None, keyword: str) -> Span | None:
