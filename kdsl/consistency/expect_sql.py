@@ -43,8 +43,9 @@ def expect_sql(model: ir.Model) -> Expectations:
             element = _table_element(t, top)
             ex.expect(element, TABLE, f"{d}/{t.name}", f"a table of {schema}", file=schema, namespace=f"tables of {d}", fold=True)
             if d == SQLITE:
+                owners = _column_elements(rel, t)  # built once a table: each column is a lookup
                 for c in t.columns:
-                    owner = _column_element(rel, t, c.name, element)
+                    owner = owners.get(c.name, element)
                     ex.expect(owner, COLUMN, f"{d}/{t.name}.{c.name}", f"a column of table {t.name} in {schema}", file=schema, namespace=f"columns of {d}/{t.name}", fold=True)
         for v in views:
             ex.expect(top, VIEW, f"{d}/{v}", f"a view of {schema}", file=schema, namespace=f"tables of {d}", fold=True)
@@ -78,14 +79,16 @@ def _table_element(t: Table, top: Element) -> Element:
     return top
 
 
-def _column_element(rel: Relational, t: Table, column: str, table_element: Element) -> Element:
-    if t.kind != "class" or t.cls is None or column in (KEY, CLASS_COLUMN):
-        return table_element
+def _column_elements(rel: Relational, t: Table) -> dict[str, Element]:
+    """The attribute each column of a class table comes from (the first declared, if several)."""
+    if t.kind != "class" or t.cls is None:
+        return {}
+    out: dict[str, Element] = {}
     for a in rel.classes[t.cls].attributes:
-        slot = rel.slot(t.cls, a)
-        if slot.column == column:
-            return Element("attribute", f"{t.cls}.{a.name}", a.span)
-    return table_element
+        column = rel.slot(t.cls, a).column
+        if column is not None and column not in (KEY, CLASS_COLUMN):
+            out.setdefault(column, Element("attribute", f"{t.cls}.{a.name}", a.span))
+    return out
 
 
 def _dialect_label(key: str) -> str:

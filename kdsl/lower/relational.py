@@ -207,15 +207,17 @@ class Relational(ClassIndex):
     def class_order(self) -> list[str]:
         """Classes in hierarchy pre-order: each root in declaration order, then its subclasses."""
         out: list[str] = []
+        seen: set[str] = set()  # a set, not ``in out``: linear in the number of classes
         stack = list(reversed([c for c in self.classes if self.parent(c) is None]))
         while stack:
             c = stack.pop()
-            if c in out:
+            if c in seen:
                 continue
+            seen.add(c)
             out.append(c)
             stack.extend(reversed(self.children.get(c, [])))
         # classes in an inheritance cycle have no root; keep them, in declaration order
-        return out + [c for c in self.classes if c not in out]
+        return out + [c for c in self.classes if c not in seen]
 
     # ------------------------------------------------------------ attribute types
     def target(self, attribute: ir.Attribute) -> str | None:
