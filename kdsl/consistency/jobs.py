@@ -6,6 +6,11 @@ the files to read at no cost, and only the inventories come back). ``KDSL_JOBS``
 number of processes (default: two, or one on a machine with one CPU); ``KDSL_JOBS=1`` reads
 everything in the calling process. The results are collected in job order, so the
 diagnostics do not depend on which process finished first.
+
+Each job runs with the cyclic garbage collector paused (kdsl/gcpause.py): the readers build
+large parse structures (pyparsing's, lark's, owlready2's) that live until the job ends, and
+collecting them over and over was a third of their time (unified-planning's reading of the
+kitting model: 1.0 s → 0.53 s; about 25 MB more at the peak).
 """
 
 from __future__ import annotations
@@ -15,6 +20,8 @@ import os
 import sys
 from concurrent.futures import ProcessPoolExecutor
 from typing import Any, Callable
+
+from kdsl.gcpause import gc_paused
 
 Job = tuple[Callable[[Any], Any], Any]  # a function and its one argument
 
@@ -32,7 +39,7 @@ def run_jobs(jobs: dict[str, Job]) -> dict[str, Any]:
     """``{name: fn(arg)}`` for every job, in parallel when it pays; in ``jobs``' order."""
     n = min(workers(), len(jobs))
     if n <= 1 or sys.platform != "linux" or "fork" not in multiprocessing.get_all_start_methods():
-        return {name: fn(arg) for name, (fn, arg) in jobs.items()}
+        return {name: _call(fn, arg) for name, (fn, arg) in jobs.items()}
     _PENDING.clear()
     _PENDING.update(jobs)
     try:
@@ -45,4 +52,9 @@ def run_jobs(jobs: dict[str, Job]) -> dict[str, Any]:
 
 def _run(name: str) -> Any:
     fn, arg = _PENDING[name]
-    return fn(arg)
+    return _call(fn, arg)
+
+
+def _call(fn: Callable[[Any], Any], arg: Any) -> Any:
+    with gc_paused():
+        return fn(arg)
