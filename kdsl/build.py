@@ -66,10 +66,12 @@ def compile_model(model_dir: Path, target_names: list[str] | None = None) -> Bui
     check_model(loaded.model, result.diagnostics, loaded.sources)
     result.timings["check"] = time.perf_counter() - t0
     selected = select_targets(target_names)
-    if result.diagnostics.has_errors:  # the targets' checks assume a model the rules accept
-        return result
+    rules_failed = result.diagnostics.has_errors
     for emitter in selected.values():
-        emitter.check(loaded.model, result.diagnostics)
+        # most targets' checks assume a model the rules accept; those that cope with any model
+        # run anyway, so that one run reports every error (robot commands with the rest)
+        if not rules_failed or emitter.checks_refused_models:
+            emitter.check(loaded.model, result.diagnostics)
     if result.diagnostics.has_errors:
         return result
     for name, emitter in selected.items():

@@ -104,6 +104,29 @@ def test_build_reports_them_through_the_semantic_rules():
     assert codes == {"KD401", "KD402", "KD403"}
 
 
+def test_they_run_with_the_rules_errors_once_and_read_the_model_as_the_rules_do(tmp_path):
+    """A model the rules refuse still gets its robot commands checked, in the same run and
+    once; names the rules report (an unknown class, a parameter given twice) give no second
+    finding here."""
+    (tmp_path / "model.kdsl").write_text(
+        "class Point\n    X: decimal\n"
+        "class SolidObject abstract\n    PrimaryLocation: Point\n"
+        "class Robot\nclass Part is SolidObject\n"
+        "predicate holding(robot: Robot, part: Part)\n"
+        "action pick(robot: Robot, part: Part, part: Robot, tool: Gripper)\n"
+        "    requires\n        not holding(robot, part)\n    effects\n        holding(robot, part)\n"
+        "    robot commands\n"
+        "        MoveTo(to: pose(part))\n"  # the first 'part', a Part: it has a pose
+        "        MoveTo(to: pose(tool))\n"  # a Gripper, which the rules report as unknown
+        "        MoveTo(to: pose(gripper))\n"  # no parameter: KD403
+        "        Dwell(seconds: -1)\n",  # KD402
+        encoding="utf-8",
+    )
+    result = compile_model(tmp_path, None)
+    found = sorted((d.code, d.span.line) for d in result.diagnostics if d.is_error)
+    assert found == [("KD101", 8), ("KD102", 8), ("KD402", 17), ("KD403", 16)]
+
+
 def test_yaml_spelling_gives_the_same_located_diagnostics():
     model_dir = DATA / "bad-yaml"
     _, diags = _crcl_diagnostics(model_dir)

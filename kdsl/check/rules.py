@@ -31,4 +31,4 @@ RULES: list[Rule] = [
     check_unused,
 ]
 # Robot commands (KD4xx) are checked by the CRCL target's check (kdsl/emit/crcl.py, with
-# kdsl/check/crcl.py), which the build runs once these rules found no error.
+# kdsl/check/crcl.py), which the build runs once, right after these rules, whatever they found.

@@ -55,7 +55,8 @@ class ActionContext:
     params: dict[str, str] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
-        self.params = {p.name: p.type for p in self.action.params}
+        for p in self.action.params:  # a parameter given twice (KD102) is its first, as in the rules
+            self.params.setdefault(p.name, p.type)
 
     def has_attribute(self, class_name: str, attribute: str) -> bool | None:
         """Whether the class or an ancestor has the attribute; None if it is not a class of the model."""

@@ -26,6 +26,9 @@ class Emitter:
     name: ClassVar[str] = ""
     description: ClassVar[str] = ""
     xml: ClassVar[bool] = False  # autoescape templates
+    # check() copes with a model the rules refused (unknown names, cycles): the build runs it
+    # even then, so that one run reports this target's errors too
+    checks_refused_models: ClassVar[bool] = False
 
     def check(self, model: ir.Model, diags: Diagnostics) -> None:
         """Report constructs of ``model`` this target cannot express (default: none)."""

@@ -60,7 +60,7 @@ class ActionView:
 
 def command_templates(model: ir.Model) -> list[CommandTemplate]:
     """Every action's command templates (the rows of the command tables)."""
-    diags = Diagnostics()  # already reported by the semantic rule; invalid commands are left out
+    diags = Diagnostics()  # already reported by the target's check; invalid commands are left out
     return translate_model(model, diags) if any(a.commands for a in model.actions) else []
 
 
@@ -103,10 +103,12 @@ def action_views(model: ir.Model, templates: list[CommandTemplate]) -> list[Acti
 class CrclEmitter(Emitter):
     name = "crcl"
     description = "CRCL command tables: each action's robot commands as rows of CRCL command templates"
+    checks_refused_models = True  # robot commands are checked with the rules' errors, in the same run
 
     def check(self, model: ir.Model, diags: Diagnostics) -> None:
-        # A robot command that is no valid CRCL cannot be a row; the semantic rule reports the
-        # same findings (the collector drops the duplicates), this keeps the target safe alone.
+        # A robot command that is no valid CRCL cannot be a row. The only run of this check in
+        # a build: a parameter of an unknown class gives no finding here (the rules report the
+        # class), a name that is no parameter is KD403 whatever the rules found.
         from kdsl.check.crcl import check_robot_commands
 
         check_robot_commands(model, diags)

@@ -341,3 +341,10 @@ yaml-semantic-errors:
     - KD101 model.yaml:15:9
     - KD109 model.yaml:21:35
     - KD101 model.yaml:28:21
+crcl-and-semantic-errors:
+  about: "unknown types (KD101) and robot commands that are no CRCL (KD401, KD403), all in one run; a parameter of an unknown class is reported once, by the rules"
+  expect:
+    - KD101 model.kdsl:12:13
+    - KD101 model.kdsl:16:45
+    - KD401 model.kdsl:23:9
+    - KD403 model.kdsl:24:25
