@@ -188,6 +188,36 @@ def _mutants(text: str, rng: random.Random, n: int) -> list[str]:
     return out
 
 
+def test_an_imported_symlink_loop_is_kd005_at_the_import(tmp_path: Path) -> None:
+    """A symbolic link that leads back to itself cannot be read: KD005 at the import, exit 2."""
+    (tmp_path / "model.kdsl").write_text('import "loop.kdsl"\nclass Thing\n', encoding="utf-8")
+    (tmp_path / "loop.kdsl").symlink_to("loop.kdsl")
+    status, _, stderr = kdsl("check", str(tmp_path))
+    assert status == 2, stderr
+    assert "internal error" not in stderr
+    assert LOCATION.findall(stderr) == [(f"{tmp_path}/model.kdsl", "1", "8", "error", "KD005")]
+    assert f"cannot read {tmp_path}/loop.kdsl: a symbolic link in a loop" in stderr
+
+
+@pytest.mark.parametrize("where", ["model file", "model folder entry", "two links"])
+def test_a_symlink_loop_as_the_model_is_kd005(tmp_path: Path, where: str) -> None:
+    if where == "model file":
+        target = tmp_path / "loop.kdsl"
+        target.symlink_to("loop.kdsl")
+        shown = target
+    elif where == "model folder entry":
+        (tmp_path / "model.kdsl").symlink_to("model.kdsl")
+        target, shown = tmp_path, tmp_path / "model.kdsl"
+    else:
+        (tmp_path / "a.kdsl").symlink_to("b.kdsl")
+        (tmp_path / "b.kdsl").symlink_to("a.kdsl")
+        target = shown = tmp_path / "a.kdsl"
+    status, _, stderr = kdsl("check", str(target))
+    assert status == 2, stderr
+    assert "internal error" not in stderr
+    assert f"error[KD005]: cannot read {shown}: a symbolic link in a loop" in stderr
+
+
 def test_mutated_models_never_crash(tmp_path: Path) -> None:
     """Random edits of the catalogue and of the kitting model's files: diagnostics, never an exception."""
     from kdsl.check import check_model

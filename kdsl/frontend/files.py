@@ -7,6 +7,8 @@ cycles refused), and gathers the items in import order into one ``ir.Model``.
 
 from __future__ import annotations
 
+import errno
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Iterable
@@ -27,8 +29,22 @@ def display_path(path: Path) -> str:
     """Paths in diagnostics: relative to the working directory when inside it."""
     try:
         return str(path.resolve().relative_to(Path.cwd().resolve()))
-    except ValueError:
+    except (ValueError, OSError, RuntimeError):  # RuntimeError: a symbolic-link loop (Python < 3.13)
         return str(path)
+
+
+LINK_LOOP = "a symbolic link in a loop (it leads back to itself)"
+
+
+def link_loop(path: Path) -> bool:
+    """Whether ``path`` is a symbolic link that never reaches a file (ELOOP)."""
+    try:
+        os.stat(path)
+    except OSError as e:
+        return e.errno == errno.ELOOP
+    except ValueError:
+        return False
+    return False
 
 
 def read_source(path: Path, diags: Diagnostics, span: ir.Span | None = None) -> str | None:
@@ -69,6 +85,9 @@ def load_tree(entry: Path, read_one: Reader, diags: Diagnostics, sources: Source
     items: list = []
 
     def visit(path: Path, span: ir.Span | None) -> None:
+        if link_loop(path):
+            diags.error("KD005", f"cannot read {display_path(path)}: {LINK_LOOP}", span, hint="point the link at a model file")
+            return
         try:
             real = path.resolve()
             is_file, is_dir = path.is_file(), path.is_dir()

@@ -8,7 +8,7 @@ from pathlib import Path
 from kdsl import ir
 from kdsl.diagnostics import Diagnostics, SourceCache
 from kdsl.frontend.dsl import read_dsl
-from kdsl.frontend.files import assemble, display_path, load_tree
+from kdsl.frontend.files import assemble, display_path, link_loop, load_tree
 
 ENTRY_NAMES = ("model.kdsl", "model.yaml", "model.yml")
 
@@ -24,11 +24,11 @@ class Loaded:
 
 def find_entry(target: Path) -> Path | None:
     try:
-        if target.is_file():
+        if target.is_file() or link_loop(target):  # a loop: reported as unreadable when read
             return target
         for name in ENTRY_NAMES:
             candidate = target / name
-            if candidate.is_file():
+            if candidate.is_file() or link_loop(candidate):
                 return candidate
     except (OSError, ValueError):  # a name the file system refuses: reported as not found
         return None
