@@ -2,15 +2,17 @@
 
 from __future__ import annotations
 
+import json
 import re
 import xml.etree.ElementTree as ET
 from decimal import Decimal
 
 import pytest
 
-from kdsl.crcl.schema import SCHEMA_DIR, read_vocabulary, vocabulary
+from kdsl.crcl import schema
+from kdsl.crcl.schema import COMPILED, SCHEMA_DIR, compiled_text, read_vocabulary, vocabulary
 from kdsl.crcl.vocabulary import signatures
-from tests.conftest import REFERENCE
+from tests.conftest import REFERENCE, golden
 
 NIST_SCHEMAS = REFERENCE / "crcl" / "7f514974" / "schemas"
 FILES = ("CRCLCommandInstance.xsd", "CRCLCommands.xsd", "CRCLProgramInstance.xsd", "CRCLStatus.xsd", "DataPrimitives.xsd")
@@ -80,6 +82,22 @@ def test_elements_kinds_and_ranges_come_from_the_schema():
     }
     assert v.command("StopMotion").element("StopCondition").values == ("Immediate", "Fast", "Normal")
     assert v.version == "2021Apr28"
+
+
+def test_the_compiled_vocabulary_is_a_fresh_reading_of_the_schema(update_golden):
+    """vocabulary.json, which a build loads instead of reading the schema, is what reading it gives."""
+    golden(COMPILED, compiled_text(read_vocabulary()), update_golden)
+    assert vocabulary() == read_vocabulary()
+
+
+def test_a_compiled_vocabulary_of_other_schema_files_is_not_used(tmp_path, monkeypatch):
+    stale = json.loads(COMPILED.read_text(encoding="utf-8"))
+    stale["sources"]["CRCLCommands.xsd"] = "0" * 64
+    stale["commands"] = []
+    path = tmp_path / "vocabulary.json"
+    path.write_text(json.dumps(stale), encoding="utf-8")
+    monkeypatch.setattr(schema, "COMPILED", path)
+    assert schema.vocabulary.__wrapped__() == read_vocabulary()
 
 
 def test_a_changed_schema_changes_the_vocabulary(tmp_path):

@@ -11,17 +11,24 @@ Nothing here is a hand-kept list of command names.
 
 from __future__ import annotations
 
+import hashlib
+import json
 from dataclasses import dataclass
 from decimal import Decimal
 from functools import lru_cache
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
-import xmlschema
-from xmlschema.names import XSD_MAX_EXCLUSIVE, XSD_MAX_INCLUSIVE, XSD_MIN_EXCLUSIVE, XSD_MIN_INCLUSIVE
+if TYPE_CHECKING:
+    import xmlschema
 
 SCHEMA_DIR = Path(__file__).resolve().parent / "schemas"
 COMMANDS_XSD = SCHEMA_DIR / "CRCLCommands.xsd"
 PROGRAM_XSD = SCHEMA_DIR / "CRCLProgramInstance.xsd"
+# read_vocabulary() of the packaged CRCLCommands.xsd, kept as JSON (see vocabulary() below),
+# with the hashes of the schema files it was read from.
+COMPILED = Path(__file__).resolve().parent / "vocabulary.json"
+COMPILED_FROM = (COMMANDS_XSD, SCHEMA_DIR / "DataPrimitives.xsd")  # the commands and their include
 COMMAND_BASE = "CRCLCommandType"
 MIDDLE_BASE = "MiddleCommandType"
 POSE_TYPE = "PoseType"
@@ -126,6 +133,8 @@ def _decimal(value: object) -> Decimal:
 
 
 def _bounds(xsd_type) -> Bounds:
+    from xmlschema.names import XSD_MAX_EXCLUSIVE, XSD_MAX_INCLUSIVE, XSD_MIN_EXCLUSIVE, XSD_MIN_INCLUSIVE
+
     facets = getattr(xsd_type, "facets", None) or {}
     low = high = None
     low_inc = high_inc = True
@@ -193,6 +202,8 @@ def command_name(type_name: str) -> str:
 
 def read_vocabulary(path: Path = COMMANDS_XSD) -> Vocabulary:
     """Every concrete command type of the schema at ``path``, with its own elements."""
+    import xmlschema
+
     schema = xmlschema.XMLSchema(str(path))
     base = schema.types[COMMAND_BASE]
     middle = schema.types[MIDDLE_BASE]
@@ -211,11 +222,84 @@ def read_vocabulary(path: Path = COMMANDS_XSD) -> Vocabulary:
 
 @lru_cache(maxsize=1)
 def vocabulary() -> Vocabulary:
-    """The vocabulary of the packaged CRCLCommands.xsd (read once per process)."""
+    """The vocabulary of the packaged CRCLCommands.xsd, once per process.
+
+    Every kdsl build needs it, and reading the schema with xmlschema costs 0.4 s (the import
+    and the schema build), for a result that changes only when the packaged schema does. So
+    the reading is kept in ``vocabulary.json`` beside this module, with the hashes of the
+    files it was read from; when they are not the packaged files' (the schema was updated and
+    the JSON not yet rewritten), the schema is read. tests/test_crcl_schema.py checks that the
+    JSON is a fresh reading (``pytest --update-golden`` rewrites it).
+    """
+    try:
+        data = json.loads(COMPILED.read_text(encoding="utf-8"))
+        if data.get("sources") == source_hashes():
+            return vocabulary_from_json(data)
+    except (OSError, ValueError, KeyError, TypeError):
+        pass
     return read_vocabulary()
+
+
+def source_hashes() -> dict[str, str]:
+    return {p.name: hashlib.sha256(p.read_bytes()).hexdigest() for p in COMPILED_FROM}
+
+
+def compiled_text(v: Vocabulary) -> str:
+    """``vocabulary.json``: the vocabulary ``v`` of the packaged schema, and what it was read from."""
+    data = {"sources": source_hashes(), "version": v.version, "commands": [_command_json(c) for c in v.commands.values()]}
+    return json.dumps(data, indent=1) + "\n"
+
+
+def _command_json(c: CommandSpec) -> dict[str, Any]:
+    return {"name": c.name, "type_name": c.type_name, "middle": c.middle, "elements": [_element_json(e) for e in c.elements]}
+
+
+def _element_json(e: ElementSpec) -> dict[str, Any]:
+    b = e.bounds
+    return {
+        "name": e.name,
+        "type_name": e.type_name,
+        "kind": e.kind,
+        "min_occurs": e.min_occurs,
+        "max_occurs": e.max_occurs,
+        "bounds": [_text(b.low), b.low_inclusive, _text(b.high), b.high_inclusive],
+        "values": list(e.values),
+        "variants": [{"xsi_type": v.xsi_type, "leaf": _element_json(v.leaf)} for v in e.variants],
+    }
+
+
+def _text(value: Decimal | None) -> str | None:
+    return None if value is None else str(value)  # str() of a Decimal reads back as the same Decimal
+
+
+def vocabulary_from_json(data: dict[str, Any]) -> Vocabulary:
+    commands = {}
+    for c in data["commands"]:
+        commands[c["name"]] = CommandSpec(c["name"], c["type_name"], c["middle"], tuple(_element_of(e) for e in c["elements"]))
+    return Vocabulary(data["version"], commands)
+
+
+def _element_of(e: dict[str, Any]) -> ElementSpec:
+    low, low_inclusive, high, high_inclusive = e["bounds"]
+    return ElementSpec(
+        name=e["name"],
+        type_name=e["type_name"],
+        kind=e["kind"],
+        min_occurs=e["min_occurs"],
+        max_occurs=e["max_occurs"],
+        bounds=Bounds(_decimal_or_none(low), low_inclusive, _decimal_or_none(high), high_inclusive),
+        values=tuple(e["values"]),
+        variants=tuple(Variant(v["xsi_type"], _element_of(v["leaf"])) for v in e["variants"]),
+    )
+
+
+def _decimal_or_none(text: str | None) -> Decimal | None:
+    return None if text is None else Decimal(text)
 
 
 @lru_cache(maxsize=1)
 def program_schema() -> xmlschema.XMLSchema:
     """NIST's CRCLProgramInstance.xsd (packaged copy), for validating generated programs."""
+    import xmlschema
+
     return xmlschema.XMLSchema(str(PROGRAM_XSD))
