@@ -9,6 +9,7 @@
   entry: kdsl check
   language: python
   pass_filenames: false
-  # the model's files; and the generated output, so that a hand edit of it is caught too
-  files: (\.kdsl|\.ya?ml|/generated/.*)$
+  # the model's files; and the generated output (a generated/ folder at the root too), so
+  # that a hand edit of it is caught
+  files: (\.kdsl|\.ya?ml|(^|/)generated/.*)$
   require_serial: true
