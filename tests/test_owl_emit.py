@@ -248,3 +248,28 @@ def test_golden_output_of_the_test_cell(name, update_golden):
 
 def test_emit_time_is_recorded_for_the_benchmark():
     assert "emit owl" in build(KITTING).timings
+
+
+def test_an_enumeration_of_a_thousand_values_is_written_and_reads_back(tmp_path):
+    """An rdf:List nests two elements a value: the writer must not recurse per level."""
+    from owlready2 import rdf_first, rdf_nil, rdf_rest
+
+    from kdsl.build import compile_model
+
+    values_ = [f"v{i}" for i in range(1000)]
+    (tmp_path / "model.kdsl").write_text(
+        "enum Code { " + ", ".join(values_) + " }\nclass Thing\n    Code: Code [0..1]\n", encoding="utf-8"
+    )
+    result = compile_model(tmp_path, ["owl"])
+    assert result.ok, [d.message for d in result.diagnostics.errors]
+    out = tmp_path / "owl"
+    out.mkdir()
+    for path, text in result.files.items():
+        (out / Path(path).name).write_text(text, encoding="utf-8", newline="\n")
+    world = load(out, ["model.owl"])
+    (node,) = [o for _, _, o in world._get_obj_triples_spo_spo(None, world._abbreviate(OWL_NS + "oneOf"), None)]
+    found = []
+    while node != rdf_nil:
+        found.append(world._get_data_triple_sp_od(node, rdf_first)[0])
+        node = world._get_obj_triple_sp_o(node, rdf_rest)
+    assert found == values_

@@ -138,15 +138,26 @@ def literal_text(value: str | int | Decimal | bool) -> str:
 
 
 def write(el: El, depth: int = 1) -> str:
-    """The element as indented RDF/XML text (no trailing newline)."""
-    pad = INDENT * depth
-    attrs = "".join(f' {k}="{v}"' for k, v in el.attrs)
-    if el.children:
-        inner = "\n".join(write(c, depth + 1) for c in el.children)
-        return f"{pad}<{el.tag}{attrs}>\n{inner}\n{pad}</{el.tag}>"
-    if el.text is not None:
-        return f"{pad}<{el.tag}{attrs}>{escape_text(el.text)}</{el.tag}>"
-    return f"{pad}<{el.tag}{attrs}/>"
+    """The element as indented RDF/XML text (no trailing newline). A loop, not recursion: an
+    rdf:List of literals (an enumeration's values) nests two elements deep per value."""
+    lines: list[str] = []
+    todo: list[tuple[El, int, bool]] = [(el, depth, False)]  # element, depth, its end tag
+    while todo:
+        node, d, end = todo.pop()
+        pad = INDENT * d
+        if end:
+            lines.append(f"{pad}</{node.tag}>")
+            continue
+        attrs = "".join(f' {k}="{v}"' for k, v in node.attrs)
+        if node.children:
+            lines.append(f"{pad}<{node.tag}{attrs}>")
+            todo.append((node, d, True))
+            todo.extend((c, d + 1, False) for c in reversed(node.children))
+        elif node.text is not None:
+            lines.append(f"{pad}<{node.tag}{attrs}>{escape_text(node.text)}</{node.tag}>")
+        else:
+            lines.append(f"{pad}<{node.tag}{attrs}/>")
+    return "\n".join(lines)
 
 
 @dataclass
