@@ -64,9 +64,11 @@ class ClassIndex:
         """``name`` and its superclasses, nearest first; stops at an unknown name or a cycle."""
         if name not in self._ancestors:
             chain: list[str] = []
+            seen: set[str] = set()  # not ``in chain``: a deep hierarchy stays linear
             current: str | None = name
-            while current is not None and current in self.classes and current not in chain:
+            while current is not None and current in self.classes and current not in seen:
                 chain.append(current)
+                seen.add(current)
                 current = self.classes[current].parent
             self._ancestors[name] = tuple(chain)
         return list(self._ancestors[name])
