@@ -3,6 +3,11 @@
 The grammar lives in ``grammar/kdsl.lark`` (a data file, as lark intends). Indentation is
 handled by lark's Indenter post-lexer; a depth guard in the same post-lexer refuses
 pathologically deep nesting before it can exhaust the recursion of later stages.
+
+Whole files are parsed without lark's ``propagate_positions``: the transformer takes every
+span from the tokens (kdsl/syntax/transformer.py), and positions on each of the tree's tens
+of thousands of nodes were a fifth of the parse time. YAML fragments keep them, since
+``parse_fragment`` moves the tree's positions into the YAML file.
 """
 
 from __future__ import annotations
@@ -67,24 +72,27 @@ class _KdslIndenter(Indenter):
     def _process(self, stream: Iterator[Token]) -> Iterator[Token]:
         self.open_parens: list[Token] = []  # the unclosed brackets, for "'(' is not closed"
         self.last_nl: Token | None = None
+        opening, closing = frozenset(self.OPEN_PAREN_types), frozenset(self.CLOSE_PAREN_types)
+        after_open = False
         for tok in super()._process(stream):
-            depth = self.paren_level + len(self.indent_level)
-            if depth > MAX_DEPTH:
+            # The depth grows only at an indented block (its level is counted from its
+            # _INDENT on) and after an opening bracket (counted once lark has passed it on).
+            if (after_open or tok.type == "_INDENT") and self.paren_level + len(self.indent_level) > MAX_DEPTH:
                 raise DepthError(tok)
-            if tok.type in self.OPEN_PAREN_types:
+            after_open = tok.type in opening
+            if after_open:
                 self.open_parens.append(tok)
-            elif tok.type in self.CLOSE_PAREN_types and self.open_parens:
+            elif tok.type in closing and self.open_parens:
                 self.open_parens.pop()
             yield tok
 
 
 def _lark(**options: object) -> Lark:
-    """The grammar as one LALR parser; whole files and fragments differ only in start rules."""
+    """The grammar as one LALR parser; whole files and fragments differ in start rules and positions."""
     return Lark(
         grammar_path().read_text(encoding="utf-8"),
         parser="lalr",
         postlex=_KdslIndenter(),
-        propagate_positions=True,
         maybe_placeholders=True,
         cache=False,
         **options,
@@ -93,7 +101,7 @@ def _lark(**options: object) -> Lark:
 
 @lru_cache(maxsize=1)
 def _parser() -> Lark:
-    return _lark()
+    return _lark(propagate_positions=False)
 
 
 def token_span(tok: Token, file: str) -> Span:
@@ -151,6 +159,7 @@ def parse_text(text: str, file: str) -> tuple[Tree | None, Diagnostic | None]:
 
 
 MAX_TREE_DEPTH = 200  # rule nesting (a `not not ... not` chain, a long `a + b + ...`), for later stages
+PARENTHESES = frozenset({"formula_atom", "factor"})  # `( formula )`, `( expr )`: no level in the IR
 
 
 def _depth_error(span: Span) -> Diagnostic:
@@ -163,14 +172,20 @@ def _depth_error(span: Span) -> Diagnostic:
 
 
 def too_deep(tree: Tree, file: str) -> Diagnostic | None:
-    """KD009 when the parse tree is deeper than later stages can walk (they recurse)."""
+    """KD009 when the parse tree is deeper than later stages can walk (they recurse).
+
+    Depth is counted as the IR nests: parentheses are a node of the tree but not of the IR.
+    """
     stack: list[tuple[Tree, int]] = [(tree, 1)]
     while stack:
         node, depth = stack.pop()
+        if node.data in PARENTHESES:
+            stack.extend((child, depth) for child in node.children if isinstance(child, Tree))
+            continue
         if depth > MAX_TREE_DEPTH:
-            meta = node.meta
-            line = getattr(meta, "line", 1)
-            col = getattr(meta, "column", 1)
+            first = _first_token(node)
+            line = first.line if first is not None else 1
+            col = first.column if first is not None else 1
             return Diagnostic(
                 "KD009",
                 f"this expression is nested more than {MAX_TREE_DEPTH} levels deep",
@@ -179,6 +194,15 @@ def too_deep(tree: Tree, file: str) -> Diagnostic | None:
             )
         stack.extend((child, depth + 1) for child in node.children if isinstance(child, Tree))
     return None
+
+
+def _first_token(node: Tree) -> Token | None:
+    """The token a node's text starts with."""
+    while True:
+        child = next((c for c in node.children if c is not None), None)
+        if not isinstance(child, Tree):
+            return child
+        node = child
 
 
 def _span_for_layout_token(source: str, tok: Token, file: str) -> Span:
@@ -250,7 +274,7 @@ Locate = Callable[[int], tuple[int, int]]
 
 @lru_cache(maxsize=1)
 def _fragment_parser() -> Lark:
-    return _lark(start=list(FRAGMENT_RULES))
+    return _lark(start=list(FRAGMENT_RULES), propagate_positions=True)
 
 
 def parse_fragment(

@@ -3,6 +3,12 @@
 The transformer only translates: every node gets the span of its source, and nothing is
 resolved or checked here (kdsl/check/ does that), except shapes the grammar cannot express
 (a name given to an inline pose expression, a non-integer severity), which become KD010.
+
+A rule's span runs from the start of its first token to the end of its last, taken from the
+tokens and from the spans of what its child rules became (the grammar keeps the tokens a span
+needs, see grammar/kdsl.lark). Parentheses belong to the formula or expression that holds
+them, as with lark's ``propagate_positions``: the spans are the ones it gave, without the
+cost of positions on every tree node (a fifth of the parse time).
 """
 
 from __future__ import annotations
@@ -12,7 +18,6 @@ from decimal import Decimal, InvalidOperation
 from typing import Any
 
 from lark import Token, Transformer, Tree
-from lark.tree import Meta
 
 from kdsl import ir
 from kdsl.diagnostics import Diagnostics
@@ -55,7 +60,19 @@ class _ListSyntax:
 class _Section:
     kind: str
     items: tuple
+
+
+@dataclass
+class _Parens:
+    """``(formula)`` or ``(expr)``: the inner node, and the span with the parentheses, which
+    is where a formula or expression that begins or ends with this one begins or ends."""
+
+    inner: Any
     span: ir.Span
+
+
+def _inner(x: Any) -> Any:
+    return x.inner if isinstance(x, _Parens) else x
 
 
 MAX_EXPONENT = 308  # the range of an IEEE double
@@ -96,28 +113,20 @@ class ToIR(Transformer):
         return self._call_userfunc(tree, children)
 
     def _call_userfunc(self, tree: Tree, new_children: list | None = None):
-        """Call the rule's method as ``f(meta, children)``.
-
-        The same calling convention as ``@v_args(meta=True)``, without the wrapper lark builds
-        for every call (a tenth of the parse time on the kitting model).
-        """
+        """Call the rule's method with the transformed children, without lark's wrapper of
+        every call (it turns exceptions into VisitError; kdsl lets its own through)."""
         children = new_children if new_children is not None else tree.children
         f = getattr(self, tree.data, None)
         if f is None:
             return self.__default__(tree.data, children, tree.meta)
-        return f(tree.meta, children)
+        return f(children)
 
     # ------------------------------------------------------------ helpers
-    def _span(self, meta: Meta) -> ir.Span:
-        if getattr(meta, "empty", True):
-            return ir.Span(file=self.file, line=1, column=1)
-        return ir.Span(
-            file=self.file,
-            line=meta.line,
-            column=meta.column,
-            end_line=meta.end_line,
-            end_column=meta.end_column,
-        )
+    def _span(self, first: Any, last: Any) -> ir.Span:
+        """From the start of ``first`` to the end of ``last``: each a token or what a rule made."""
+        a = first if isinstance(first, Token) else first.span
+        b = last if isinstance(last, Token) else last.span
+        return ir.Span(file=self.file, line=a.line, column=a.column, end_line=b.end_line, end_column=b.end_column)
 
     def _tspan(self, tok: Token) -> ir.Span:
         return ir.Span(
@@ -156,23 +165,23 @@ class ToIR(Transformer):
         return doc, rest
 
     # ------------------------------------------------------------ top level
-    def start(self, meta: Meta, items: list) -> list:
+    def start(self, items: list) -> list:
         return [i for i in items if i is not None]
 
-    def import_stmt(self, meta: Meta, c: list) -> ImportStmt:
+    def import_stmt(self, c: list) -> ImportStmt:
         return ImportStmt(unquote(c[0]), self._tspan(c[0]))  # the quoted path: where a caret helps
 
-    def doc(self, meta: Meta, c: list) -> "_Doc":
+    def doc(self, c: list) -> "_Doc":
         return _Doc(unquote(c[0]))
 
-    def doc_line(self, meta: Meta, c: list) -> "_Doc":
+    def doc_line(self, c: list) -> "_Doc":
         return _Doc(unquote(c[0]))
 
-    def name_list(self, meta: Meta, c: list) -> list[Token]:
+    def name_list(self, c: list) -> list[Token]:
         return list(c)
 
     # ------------------------------------------------------------ ontology
-    def ontology(self, meta: Meta, c: list) -> ir.Ontology:
+    def ontology(self, c: list) -> ir.Ontology:
         name, *rest = c
         doc, lines = self._docs([x for x in rest if x is not None])
         units: list[ir.Unit] = []
@@ -188,28 +197,28 @@ class ToIR(Transformer):
             name=str(name), doc=doc, units=tuple(units), namespace=namespace, version=version, span=self._tspan(name)
         )
 
-    def units_line(self, meta: Meta, c: list) -> tuple:
+    def units_line(self, c: list) -> tuple:
         return ("units", c)
 
-    def unit(self, meta: Meta, c: list) -> ir.Unit:
-        return ir.Unit(quantity=str(c[0]), unit=str(c[1]), span=self._span(meta))
+    def unit(self, c: list) -> ir.Unit:
+        return ir.Unit(quantity=str(c[0]), unit=str(c[1]), span=self._span(c[0], c[1]))
 
-    def namespace_line(self, meta: Meta, c: list) -> tuple:
+    def namespace_line(self, c: list) -> tuple:
         return ("namespace", unquote(c[0]))
 
-    def version_line(self, meta: Meta, c: list) -> tuple:
+    def version_line(self, c: list) -> tuple:
         return ("version", unquote(c[0]))
 
     # ------------------------------------------------------------ simple types
-    def type_def(self, meta: Meta, c: list) -> ir.SimpleType:
+    def type_def(self, c: list) -> ir.SimpleType:
         name, base, *rest = c
         doc, bounds = self._docs(rest)
         return ir.SimpleType(name=str(name), base=str(base), bounds=tuple(bounds), doc=doc, span=self._tspan(name))
 
-    def bound(self, meta: Meta, c: list) -> ir.Bound:
-        return ir.Bound(op=str(c[0]), value=c[1].value, span=self._span(meta))
+    def bound(self, c: list) -> ir.Bound:
+        return ir.Bound(op=str(c[0]), value=c[1].value, span=self._span(c[0], c[1]))
 
-    def enum_def(self, meta: Meta, c: list) -> ir.SimpleType:
+    def enum_def(self, c: list) -> ir.SimpleType:
         name, values, *rest = c
         doc, _ = self._docs([r for r in rest if r is not None])
         return ir.SimpleType(
@@ -217,7 +226,7 @@ class ToIR(Transformer):
         )
 
     # ------------------------------------------------------------ classes
-    def class_def(self, meta: Meta, c: list) -> ir.Class:
+    def class_def(self, c: list) -> ir.Class:
         name, parent, abstract, *rest = c
         doc, attrs = self._docs([r for r in rest if r is not None])
         return ir.Class(
@@ -229,7 +238,7 @@ class ToIR(Transformer):
             span=self._tspan(name),
         )
 
-    def attribute(self, meta: Meta, c: list) -> ir.Attribute:
+    def attribute(self, c: list) -> ir.Attribute:
         name, ref, type_, card, *rest = c
         doc, _ = self._docs([r for r in rest if r is not None])
         lo, hi = card if card is not None else (1, 1)
@@ -237,23 +246,23 @@ class ToIR(Transformer):
             name=str(name), type=str(type_), ref=ref is not None, min=lo, max=hi, doc=doc, span=self._tspan(name)
         )
 
-    def cardinality(self, meta: Meta, c: list) -> tuple[int, int | None]:
+    def cardinality(self, c: list) -> tuple[int, int | None]:
         if len(c) == 1 and _is_tok(c[0], "OPTIONAL_MARK"):
             return (0, 1)
         return (self._int(c[0], "a cardinality"), c[1])
 
-    def card_max(self, meta: Meta, c: list) -> int | None:
+    def card_max(self, c: list) -> int | None:
         tok = c[0]
         return None if tok.type == "STAR" else self._int(tok, "a cardinality")
 
     # ------------------------------------------------------------ predicates, relations, functions
-    def params(self, meta: Meta, c: list) -> list[ir.Param]:
+    def params(self, c: list) -> list[ir.Param]:
         return list(c)
 
-    def param(self, meta: Meta, c: list) -> ir.Param:
-        return ir.Param(name=str(c[0]), type=str(c[1]), span=self._span(meta))
+    def param(self, c: list) -> ir.Param:
+        return ir.Param(name=str(c[0]), type=str(c[1]), span=self._span(c[0], c[1]))
 
-    def predicate_def(self, meta: Meta, c: list) -> ir.Predicate:
+    def predicate_def(self, c: list) -> ir.Predicate:
         name, params, *rest = c
         doc, lines = self._docs([r for r in rest if r is not None])
         definition = lines[-1] if lines else None
@@ -261,39 +270,42 @@ class ToIR(Transformer):
             name=str(name), params=tuple(params or ()), doc=doc, definition=definition, span=self._tspan(name)
         )
 
-    def holds_line(self, meta: Meta, c: list) -> ir.Formula:
+    def holds_line(self, c: list) -> ir.Formula:
         return c[0]
 
-    def relation_def(self, meta: Meta, c: list) -> ir.Relation:
+    def relation_def(self, c: list) -> ir.Relation:
         name, params, formula, *rest = c
         doc, _ = self._docs([r for r in rest if r is not None])
         return ir.Relation(
             name=str(name), params=tuple(str(p) for p in params), formula=formula, doc=doc, span=self._tspan(name)
         )
 
-    def function_def(self, meta: Meta, c: list) -> ir.Function:
+    def function_def(self, c: list) -> ir.Function:
         name, params, *rest = c
         doc, _ = self._docs([r for r in rest if r is not None])
         return ir.Function(name=str(name), params=tuple(params or ()), doc=doc, span=self._tspan(name))
 
-    def or_(self, meta: Meta, c: list) -> ir.Or:
-        return ir.Or(args=tuple(c), span=self._span(meta))
+    def or_(self, c: list) -> ir.Or:
+        return ir.Or(args=tuple(_inner(x) for x in c), span=self._span(c[0], c[-1]))
 
-    def and_(self, meta: Meta, c: list) -> ir.And:
-        return ir.And(args=tuple(c), span=self._span(meta))
+    def and_(self, c: list) -> ir.And:
+        return ir.And(args=tuple(_inner(x) for x in c), span=self._span(c[0], c[-1]))
 
-    def not_(self, meta: Meta, c: list) -> ir.Not:
-        return ir.Not(arg=c[-1], span=self._span(meta))
+    def not_(self, c: list) -> ir.Not:
+        return ir.Not(arg=_inner(c[-1]), span=self._span(c[0], c[-1]))
 
-    def atom(self, meta: Meta, c: list) -> ir.Atom:
-        name, *args = c
-        return ir.Atom(name=str(name), args=tuple(a for a in args if a is not None), span=self._span(meta))
+    def formula_atom(self, c: list) -> _Parens:
+        return _Parens(c[1], self._span(c[0], c[2]))  # ( formula )
 
-    def path(self, meta: Meta, c: list) -> ir.Path:
-        return ir.Path(base=str(c[0]), steps=tuple(str(x) for x in c[1:]), span=self._span(meta))
+    def atom(self, c: list) -> ir.Atom:
+        name, *args, close = c
+        return ir.Atom(name=str(name), args=tuple(a for a in args if a is not None), span=self._span(name, close))
+
+    def path(self, c: list) -> ir.Path:
+        return ir.Path(base=str(c[0]), steps=tuple(str(x) for x in c[1:]), span=self._span(c[0], c[-1]))
 
     # ------------------------------------------------------------ actions
-    def action_def(self, meta: Meta, c: list) -> ir.Action:
+    def action_def(self, c: list) -> ir.Action:
         name, params, *rest = c
         doc, parts = self._docs([r for r in rest if r is not None])
         fields: dict[str, list] = {"requires": [], "effects": [], "commands": [], "failures": []}
@@ -313,64 +325,68 @@ class ToIR(Transformer):
             span=self._tspan(name),
         )
 
-    def requires_block(self, meta: Meta, c: list) -> _Section:
-        return _Section("requires", tuple(c), self._span(meta))
+    def requires_block(self, c: list) -> _Section:
+        return _Section("requires", tuple(c))
 
-    def effects_block(self, meta: Meta, c: list) -> _Section:
-        return _Section("effects", tuple(c), self._span(meta))
+    def effects_block(self, c: list) -> _Section:
+        return _Section("effects", tuple(c))
 
-    def commands_block(self, meta: Meta, c: list) -> _Section:
-        return _Section("commands", tuple(c), self._span(meta))
+    def commands_block(self, c: list) -> _Section:
+        return _Section("commands", tuple(c))
 
-    def literal(self, meta: Meta, c: list) -> ir.Literal:
-        neg, name, args = c
+    def literal(self, c: list) -> ir.Literal:
+        neg, name, args, close = c
         return ir.Literal(
             predicate=str(name),
             args=tuple(str(a) for a in (args or ())),
             negated=neg is not None,
-            span=self._span(meta),
+            span=self._span(neg if neg is not None else name, close),
         )
 
-    def comparison(self, meta: Meta, c: list) -> ir.Comparison:
-        return ir.Comparison(op=str(c[1]), left=c[0], right=c[2], span=self._span(meta))
+    def comparison(self, c: list) -> ir.Comparison:
+        return ir.Comparison(op=str(c[1]), left=_inner(c[0]), right=_inner(c[2]), span=self._span(c[0], c[2]))
 
-    def numeric_effect(self, meta: Meta, c: list) -> ir.NumericEffect:
+    def numeric_effect(self, c: list) -> ir.NumericEffect:
         op, target, value = c
-        return ir.NumericEffect(op=str(op), target=target, value=value, span=self._span(meta))
+        return ir.NumericEffect(op=str(op), target=target, value=_inner(value), span=self._span(op, value))
 
-    def binop(self, meta: Meta, c: list) -> ir.BinOp:
-        return ir.BinOp(op=str(c[1]), left=c[0], right=c[2], span=self._span(meta))
+    def binop(self, c: list) -> ir.BinOp:
+        return ir.BinOp(op=str(c[1]), left=_inner(c[0]), right=_inner(c[2]), span=self._span(c[0], c[2]))
 
-    def neg(self, meta: Meta, c: list) -> ir.Expr:
-        arg = c[1]
+    def factor(self, c: list) -> _Parens:
+        return _Parens(_inner(c[1]), self._span(c[0], c[2]))  # ( expr ), the outermost parentheses
+
+    def neg(self, c: list) -> ir.Expr:
+        arg = _inner(c[1])
+        span = self._span(c[0], c[1])
         if isinstance(arg, ir.Number):
-            return ir.Number(value=-arg.value, span=self._span(meta))
-        return ir.Neg(arg=arg, span=self._span(meta))
+            return ir.Number(value=-arg.value, span=span)
+        return ir.Neg(arg=arg, span=span)
 
-    def number(self, meta: Meta, c: list) -> ir.Number:
-        return ir.Number(value=self._decimal(str(c[0]), c[0]), span=self._span(meta))
+    def number(self, c: list) -> ir.Number:
+        return ir.Number(value=self._decimal(str(c[0]), c[0]), span=self._tspan(c[0]))
 
-    def signed_number(self, meta: Meta, c: list) -> ir.Number:
+    def signed_number(self, c: list) -> ir.Number:
         minus, tok = c
         value = self._decimal(str(tok), tok)
-        return ir.Number(value=-value if minus is not None else value, span=self._span(meta))
+        return ir.Number(value=-value if minus is not None else value, span=self._span(minus if minus is not None else tok, tok))
 
-    def fterm(self, meta: Meta, c: list) -> ir.FTerm:
-        name, args = c
-        return ir.FTerm(function=str(name), args=tuple(str(a) for a in (args or ())), span=self._span(meta))
+    def fterm(self, c: list) -> ir.FTerm:
+        name, args, close = c
+        return ir.FTerm(function=str(name), args=tuple(str(a) for a in (args or ())), span=self._span(name, close))
 
-    def command_line(self, meta: Meta, c: list) -> ir.RobotCommand:
-        name, args = c
+    def command_line(self, c: list) -> ir.RobotCommand:
+        name, _open, args, _close, end = c  # every token kept: the span ends with the line
         return ir.RobotCommand(
-            name=str(name), args=tuple(self._command_arg(a) for a in (args or ())), span=self._span(meta)
+            name=str(name), args=tuple(self._command_arg(a) for a in (args or ())), span=self._span(name, end)
         )
 
-    def cmd_args(self, meta: Meta, c: list) -> list:
+    def cmd_args(self, c: list) -> list:
         return list(c)
 
-    def cmd_arg(self, meta: Meta, c: list) -> tuple:
+    def cmd_arg(self, c: list) -> tuple:
         name, value = c
-        return (str(name) if name is not None else None, value, self._span(meta))
+        return (str(name) if name is not None else None, value, self._span(name if name is not None else value, value))
 
     def _command_arg(self, a: tuple) -> ir.Arg:
         name, value, span = a
@@ -390,8 +406,8 @@ class ToIR(Transformer):
         return v
 
     # failure modes
-    def failure_block(self, meta: Meta, c: list) -> ir.FailureMode:
-        desc, occurrence, *lines = c
+    def failure_block(self, c: list) -> ir.FailureMode:
+        keyword, desc, _occurrence, occurrence, _nl, _indent, *lines, end = c  # every token kept
         doc, lines = self._docs(lines)
         causes, effects, detectors, contingency = [], [], [], None
         for kind, value in lines:
@@ -413,35 +429,37 @@ class ToIR(Transformer):
             detected_by=tuple(detectors),
             contingency=contingency,
             doc=doc,
-            span=self._span(meta),
+            span=self._span(keyword, end),
         )
 
-    def cause_line(self, meta: Meta, c: list) -> tuple:
+    def cause_line(self, c: list) -> tuple:
         return ("cause", unquote(c[0]))
 
-    def feffect_line(self, meta: Meta, c: list) -> tuple:
+    def feffect_line(self, c: list) -> tuple:
+        keyword, desc, _severity, severity, end = c  # every token kept: the span ends with the line
         return (
             "effect",
-            ir.FailureEffect(description=unquote(c[0]), severity=self._int(c[1], "a severity"), span=self._span(meta)),
+            ir.FailureEffect(description=unquote(desc), severity=self._int(severity, "a severity"), span=self._span(keyword, end)),
         )
 
-    def detected_line(self, meta: Meta, c: list) -> tuple:
+    def detected_line(self, c: list) -> tuple:
         return ("detected", c)
 
-    def detector(self, meta: Meta, c: list) -> ir.Detector:
-        return ir.Detector(predicate=str(c[1]), negated=c[0] is not None, span=self._span(meta))
+    def detector(self, c: list) -> ir.Detector:
+        neg, name = c
+        return ir.Detector(predicate=str(name), negated=neg is not None, span=self._span(neg if neg is not None else name, name))
 
-    def contingency_line(self, meta: Meta, c: list) -> tuple:
+    def contingency_line(self, c: list) -> tuple:
         return ("contingency", str(c[0]))
 
-    def occurrence_line(self, meta: Meta, c: list) -> tuple:
+    def occurrence_line(self, c: list) -> tuple:
         return ("occurrence", c[0])
 
-    def percent(self, meta: Meta, c: list) -> Decimal:
+    def percent(self, c: list) -> Decimal:
         return self._decimal(str(c[0]), c[0])
 
     # ------------------------------------------------------------ scenarios
-    def scenario_def(self, meta: Meta, c: list) -> ir.Scenario:
+    def scenario_def(self, c: list) -> ir.Scenario:
         name, *rest = c
         doc, parts = self._docs([r for r in rest if r is not None])
         fields: dict[str, list] = {"objects": [], "init": [], "goal": [], "world": []}
@@ -457,29 +475,29 @@ class ToIR(Transformer):
             span=self._tspan(name),
         )
 
-    def objects_block(self, meta: Meta, c: list) -> _Section:
-        return _Section("objects", tuple(o for line in c for o in line), self._span(meta))
+    def objects_block(self, c: list) -> _Section:
+        return _Section("objects", tuple(o for line in c for o in line))
 
-    def object_line(self, meta: Meta, c: list) -> list[ir.ObjectDecl]:
+    def object_line(self, c: list) -> list[ir.ObjectDecl]:
         names, type_ = c
         return [ir.ObjectDecl(name=str(n), type=str(type_), span=self._tspan(n)) for n in names]
 
-    def init_block(self, meta: Meta, c: list) -> _Section:
-        return _Section("init", tuple(c), self._span(meta))
+    def init_block(self, c: list) -> _Section:
+        return _Section("init", tuple(c))
 
-    def goal_block(self, meta: Meta, c: list) -> _Section:
-        return _Section("goal", tuple(c), self._span(meta))
+    def goal_block(self, c: list) -> _Section:
+        return _Section("goal", tuple(c))
 
-    def world_block(self, meta: Meta, c: list) -> _Section:
-        return _Section("world", tuple(c), self._span(meta))
+    def world_block(self, c: list) -> _Section:
+        return _Section("world", tuple(c))
 
-    def instance_def(self, meta: Meta, c: list) -> ir.Instance:
+    def instance_def(self, c: list) -> ir.Instance:
         name, cls, *slots = c
         return ir.Instance(
             name=str(name), cls=str(cls), slots=tuple(s for s in slots if s is not None), span=self._tspan(name)
         )
 
-    def slot_line(self, meta: Meta, c: list) -> ir.Slot:
+    def slot_line(self, c: list) -> ir.Slot:
         name, value, *block = c
         block = [b for b in block if b is not None]
         span = self._tspan(name)
@@ -522,30 +540,31 @@ class ToIR(Transformer):
         return v
 
     # values
-    def string(self, meta: Meta, c: list) -> ir.String:
-        return ir.String(value=unquote(c[0]), span=self._span(meta))
+    def string(self, c: list) -> ir.String:
+        return ir.String(value=unquote(c[0]), span=self._tspan(c[0]))
 
-    def true(self, meta: Meta, c: list) -> ir.Bool:
-        return ir.Bool(value=True, span=self._span(meta))
+    def true(self, c: list) -> ir.Bool:
+        return ir.Bool(value=True, span=self._tspan(c[0]))
 
-    def false(self, meta: Meta, c: list) -> ir.Bool:
-        return ir.Bool(value=False, span=self._span(meta))
+    def false(self, c: list) -> ir.Bool:
+        return ir.Bool(value=False, span=self._tspan(c[0]))
 
-    def ref(self, meta: Meta, c: list) -> ir.Ref:
-        return ir.Ref(name=str(c[0]), span=self._span(meta))
+    def ref(self, c: list) -> ir.Ref:
+        return ir.Ref(name=str(c[0]), span=self._tspan(c[0]))
 
-    def typed_name(self, meta: Meta, c: list) -> _TypedName:
-        return _TypedName(str(c[0]), str(c[1]), self._span(meta))
+    def typed_name(self, c: list) -> _TypedName:
+        return _TypedName(str(c[0]), str(c[1]), self._span(c[0], c[1]))
 
-    def call(self, meta: Meta, c: list) -> _CallSyntax:
-        head, name, args = c
-        return _CallSyntax(str(head), str(name) if name is not None else None, tuple(args or ()), self._span(meta))
+    def call(self, c: list) -> _CallSyntax:
+        head, name, args, close = c
+        return _CallSyntax(str(head), str(name) if name is not None else None, tuple(args or ()), self._span(head, close))
 
-    def list(self, meta: Meta, c: list) -> "_ListSyntax":
-        return _ListSyntax(tuple(x for x in c if x is not None), self._span(meta))
+    def list(self, c: list) -> "_ListSyntax":
+        open_, *items, close = c
+        return _ListSyntax(tuple(x for x in items if x is not None), self._span(open_, close))
 
     # ------------------------------------------------------------ use cases and settings
-    def usecase_def(self, meta: Meta, c: list) -> ir.UseCase:
+    def usecase_def(self, c: list) -> ir.UseCase:
         name, title, *rest = c
         doc, lines = self._docs([r for r in rest if r is not None])
         actors, scenarios, steps = [], [], []
@@ -561,19 +580,19 @@ class ToIR(Transformer):
             span=self._tspan(name),
         )
 
-    def actor_line(self, meta: Meta, c: list) -> tuple:
+    def actor_line(self, c: list) -> tuple:
         return ("actor", [unquote(c[0])])
 
-    def uses_line(self, meta: Meta, c: list) -> tuple:
+    def uses_line(self, c: list) -> tuple:
         return ("scenario", [str(n) for n in c[0]])
 
-    def step_line(self, meta: Meta, c: list) -> tuple:
+    def step_line(self, c: list) -> tuple:
         return ("step", [unquote(c[0])])
 
-    def settings_def(self, meta: Meta, c: list) -> _Section:
-        return _Section("settings", tuple(c), self._span(meta))
+    def settings_def(self, c: list) -> _Section:
+        return _Section("settings", tuple(c))
 
-    def setting_line(self, meta: Meta, c: list) -> ir.Setting:
+    def setting_line(self, c: list) -> ir.Setting:
         return ir.Setting(name=str(c[0]), value=self._world_value(c[1]), span=self._tspan(c[0]))
 
 
