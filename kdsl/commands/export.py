@@ -15,7 +15,6 @@ from typing import Callable
 import typer
 
 from kdsl.diagnostics import Diagnostics, SourceCache
-from kdsl.frontend.comments import Comments
 from kdsl.frontend.files import FileItems
 from kdsl.frontend.loader import ENTRY_NAMES, load_model
 
@@ -55,6 +54,8 @@ def export_model(model_dir: Path, spelling: str) -> Export:
     result = Export(diagnostics=loaded.diagnostics, sources=loaded.sources)
     if loaded.model is None or loaded.diagnostics.has_errors:
         return result
+    from kdsl.frontend.comments import Comments  # here, not at the top: it imports yaml, which other commands need not
+
     suffix = ".yaml" if spelling == "yaml" else ".kdsl"
     write: Callable = _writer(spelling)
     files = sorted({f.resolve() for f in loaded.files})
