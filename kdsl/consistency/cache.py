@@ -24,6 +24,7 @@ from typing import Any, Callable, Sequence, TypeVar
 
 from kdsl import __version__
 from kdsl.consistency.inventory import Inventory
+from kdsl.resources import cache_home
 
 KEEP = 512  # entries kept; the oldest are removed beyond this
 FORMAT = "1"  # bump when the Inventory's JSON changes
@@ -32,11 +33,7 @@ FORMAT = "1"  # bump when the Inventory's JSON changes
 def cache_dir() -> Path | None:
     if os.environ.get("KDSL_NO_CACHE", "").lower() in ("1", "true", "yes"):
         return None
-    explicit = os.environ.get("KDSL_CACHE_DIR")
-    if explicit:
-        return Path(explicit) / "consistency"
-    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
-    return Path(base) / "kdsl" / "consistency"
+    return cache_home() / "consistency"
 
 
 @lru_cache(maxsize=1)

@@ -96,7 +96,11 @@ def _lark(start: str) -> Any:
     from lark import Lark
     from pddl.parser import GRAMMAR_FILE, PARSERS_DIRECTORY
 
-    return Lark(GRAMMAR_FILE.read_text(), parser="lalr", import_paths=[PARSERS_DIRECTORY], start=start)
+    from kdsl.resources import lark_cache
+
+    return Lark(
+        GRAMMAR_FILE.read_text(), parser="lalr", import_paths=[PARSERS_DIRECTORY], start=start, cache=lark_cache(f"pddl-{start}")
+    )
 
 
 def parse(start: str, text: str) -> Any:

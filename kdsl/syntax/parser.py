@@ -21,7 +21,7 @@ from lark.indenter import DedentError, Indenter
 
 from kdsl.diagnostics import Diagnostic
 from kdsl.ir import Span
-from kdsl.resources import grammar_path
+from kdsl.resources import grammar_path, lark_cache
 
 MAX_DEPTH = 64  # parentheses, brackets and indented blocks together
 
@@ -87,21 +87,21 @@ class _KdslIndenter(Indenter):
             yield tok
 
 
-def _lark(**options: object) -> Lark:
+def _lark(name: str, **options: object) -> Lark:
     """The grammar as one LALR parser; whole files and fragments differ in start rules and positions."""
     return Lark(
         grammar_path().read_text(encoding="utf-8"),
         parser="lalr",
         postlex=_KdslIndenter(),
         maybe_placeholders=True,
-        cache=False,
+        cache=lark_cache(name),  # the tables, built once per grammar and lark version
         **options,
     )
 
 
 @lru_cache(maxsize=1)
 def _parser() -> Lark:
-    return _lark(propagate_positions=False)
+    return _lark("kdsl", propagate_positions=False)
 
 
 def token_span(tok: Token, file: str) -> Span:
@@ -274,7 +274,7 @@ Locate = Callable[[int], tuple[int, int]]
 
 @lru_cache(maxsize=1)
 def _fragment_parser() -> Lark:
-    return _lark(start=list(FRAGMENT_RULES), propagate_positions=True)
+    return _lark("kdsl-fragments", start=list(FRAGMENT_RULES), propagate_positions=True)
 
 
 def parse_fragment(
