@@ -175,15 +175,16 @@ def too_deep(tree: Tree, file: str) -> Diagnostic | None:
     """KD009 when the parse tree is deeper than later stages can walk (they recurse).
 
     Depth is counted as the IR nests: parentheses are a node of the tree but not of the IR.
+    The tree is walked level by level; the node shown is the last one of the first level
+    too deep.
     """
-    stack: list[tuple[Tree, int]] = [(tree, 1)]
-    while stack:
-        node, depth = stack.pop()
-        if node.data in PARENTHESES:
-            stack.extend((child, depth) for child in node.children if isinstance(child, Tree))
-            continue
-        if depth > MAX_TREE_DEPTH:
-            first = _first_token(node)
+    level = [tree]
+    depth = 1
+    while level:
+        while any(node.data in PARENTHESES for node in level):  # ( ( x ) ): x is at this level
+            level = [c for node in level for c in (_subtrees(node) if node.data in PARENTHESES else (node,))]
+        if depth > MAX_TREE_DEPTH and level:
+            first = _first_token(level[-1])
             line = first.line if first is not None else 1
             col = first.column if first is not None else 1
             return Diagnostic(
@@ -192,8 +193,13 @@ def too_deep(tree: Tree, file: str) -> Diagnostic | None:
                 Span(file=file, line=line, column=col, end_line=line, end_column=col + 1),
                 hint="split it into smaller definitions (a relation can use other relations)",
             )
-        stack.extend((child, depth + 1) for child in node.children if isinstance(child, Tree))
+        level = [c for node in level for c in node.children if isinstance(c, Tree)]
+        depth += 1
     return None
+
+
+def _subtrees(node: Tree) -> list[Tree]:
+    return [c for c in node.children if isinstance(c, Tree)]
 
 
 def _first_token(node: Tree) -> Token | None:
