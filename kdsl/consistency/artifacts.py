@@ -89,15 +89,23 @@ def check_artifacts(
         from kdsl.consistency import cross
 
         jobs[OWL_PDDL] = (cross.owl_pddl, (model, files, result.model_files))
+    expected: dict[str, Expectations] = {}
+
+    def expect_all() -> None:  # the model's side, made while the workers read
+        for target, (_, expect) in checked.items():
+            t0 = time.perf_counter()
+            expected[target] = expect(model)
+            result.timings[f"check {target}"] = time.perf_counter() - t0
+
     t0 = time.perf_counter()
-    done = run_jobs(dict(sorted(jobs.items(), key=lambda job: _COST.get(job[0], 0), reverse=True)))
+    done = run_jobs(dict(sorted(jobs.items(), key=lambda job: _COST.get(job[0], 0), reverse=True)), meanwhile=expect_all)
     result.timings["check read"] = time.perf_counter() - t0
     owl_pddl = done.pop(OWL_PDDL, [])
     inventories = {t: _joined(t, done) for t in checked}
-    for target, (_, expect) in checked.items():
+    for target in checked:
         t0 = time.perf_counter()
-        compare(expect(model), inventories[target], files, shown, diags)
-        result.timings[f"check {target}"] = time.perf_counter() - t0
+        compare(expected[target], inventories[target], files, shown, diags)
+        result.timings[f"check {target}"] += time.perf_counter() - t0
     _cross(result, model, inventories, owl_pddl, diags)
     return inventories
 

@@ -35,16 +35,24 @@ def workers() -> int:
     return min(2, os.cpu_count() or 1)
 
 
-def run_jobs(jobs: dict[str, Job]) -> dict[str, Any]:
-    """``{name: fn(arg)}`` for every job, in parallel when it pays; in ``jobs``' order."""
+def run_jobs(jobs: dict[str, Job], meanwhile: Callable[[], None] | None = None) -> dict[str, Any]:
+    """``{name: fn(arg)}`` for every job, in parallel when it pays; in ``jobs``' order.
+
+    ``meanwhile`` is work of the calling process that needs no job's result: it runs while
+    the workers read, instead of after them (or first, without workers).
+    """
     n = min(workers(), len(jobs))
     if n <= 1 or sys.platform != "linux" or "fork" not in multiprocessing.get_all_start_methods():
+        if meanwhile is not None:
+            meanwhile()
         return {name: _call(fn, arg) for name, (fn, arg) in jobs.items()}
     _PENDING.clear()
     _PENDING.update(jobs)
     try:
         with ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context("fork")) as pool:
             futures = {name: pool.submit(_run, name) for name in jobs}
+            if meanwhile is not None:
+                meanwhile()
             return {name: future.result() for name, future in futures.items()}
     finally:
         _PENDING.clear()
