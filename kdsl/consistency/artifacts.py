@@ -32,9 +32,13 @@ from kdsl.frontend.files import display_path
 Reader = Callable[[dict[str, str]], Inventory]
 Expecter = Callable[[ir.Model], Expectations]
 OWL_PDDL, UP = "owl-pddl", "pddl-unified-planning"
-# Rough cost of each job on the kitting model (seconds, cold; docs/performance.md), so that the
-# pool starts the longest first.
-_COST = {UP: 0.83, "owl": 0.46, OWL_PDDL: 0.43, "pddl": 0.21, "xsd": 0.19, "sql": 0.09, "crcl": 0.0}
+# The order the pool takes the jobs in (a free worker takes the next). CPU seconds of each on the
+# kitting model, cold, two side by side: unified-planning 0.76, OWL 0.50, OWL → PDDL 0.39 (0.49
+# in a process that has not yet imported owlready2's SPARQL engine), xsd 0.44, pddl 0.08, sql 0.09.
+# The longest starts first; the OWL pair follow each other into one worker, which then takes
+# the short ones, while the other takes xsd after unified-planning: 1.20 s and 1.06 s, where
+# longest-first gave 0.86 s and 1.33 s.
+ORDER = (UP, "owl", OWL_PDDL, "xsd", "pddl", "sql", "crcl")
 
 
 # Each checked target: its reader and its expectations (module:function), imported only for
@@ -98,7 +102,8 @@ def check_artifacts(
             result.timings[f"check {target}"] = time.perf_counter() - t0
 
     t0 = time.perf_counter()
-    done = run_jobs(dict(sorted(jobs.items(), key=lambda job: _COST.get(job[0], 0), reverse=True)), meanwhile=expect_all)
+    ordered = dict(sorted(jobs.items(), key=lambda job: ORDER.index(job[0]) if job[0] in ORDER else len(ORDER)))
+    done = run_jobs(ordered, meanwhile=expect_all)
     result.timings["check read"] = time.perf_counter() - t0
     owl_pddl = done.pop(OWL_PDDL, [])
     inventories = {t: _joined(t, done) for t in checked}
