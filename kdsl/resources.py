@@ -46,9 +46,17 @@ def lark_cache(name: str) -> str | bool:
     cache folder, not lark's default in the shared temporary folder: lark loads the file with
     pickle.
     """
-    try:
-        folder = cache_home() / "lark"
-        folder.mkdir(parents=True, exist_ok=True)
-    except (OSError, RuntimeError):  # no home folder, or one that cannot be written: no cache
+    folder = cache_folder("lark")
+    if folder is None:
         return False
     return str(folder / f"{name}-py{sys.version_info[0]}.{sys.version_info[1]}.tables")
+
+
+def cache_folder(name: str) -> Path | None:
+    """The folder ``name`` of kdsl's cache folder, made if need be; None when it cannot be."""
+    try:
+        folder = cache_home() / name
+        folder.mkdir(parents=True, exist_ok=True)
+    except (OSError, RuntimeError):  # no home folder, or one that cannot be written: no cache
+        return None
+    return folder

@@ -9,6 +9,7 @@ Decisions are made in Python (a view model with final names and order); the temp
 
 from __future__ import annotations
 
+import hashlib
 from decimal import Decimal
 from functools import lru_cache
 from typing import Callable, ClassVar
@@ -17,7 +18,7 @@ import jinja2
 
 from kdsl import ir
 from kdsl.diagnostics import Diagnostics
-from kdsl.resources import templates_dir
+from kdsl.resources import cache_folder, templates_dir
 
 
 class Emitter:
@@ -78,16 +79,44 @@ TARGET_MODULES = (
 
 @lru_cache(maxsize=2)
 def environment(xml: bool) -> jinja2.Environment:
-    env = jinja2.Environment(
-        loader=jinja2.FileSystemLoader(str(templates_dir())),
+    options = dict(
         undefined=jinja2.StrictUndefined,
         autoescape=xml,
         keep_trailing_newline=True,
         trim_blocks=True,
         lstrip_blocks=True,
     )
+    env = jinja2.Environment(
+        loader=jinja2.FileSystemLoader(str(templates_dir())), bytecode_cache=_compiled_templates(options), **options
+    )
     env.filters["num"] = format_number
     return env
+
+
+class _CompiledTemplates(jinja2.FileSystemBytecodeCache):
+    """Jinja's compiled templates in kdsl's cache folder: compiling the templates costs 0.07 s
+    at every start. Jinja keeps each with a checksum of its source and compiles a changed one
+    again; a file that cannot be read or written is no error (the template is compiled)."""
+
+    def load_bytecode(self, bucket: jinja2.bccache.Bucket) -> None:
+        try:
+            super().load_bytecode(bucket)
+        except Exception:  # a damaged file: Jinja's own checks catch most, not all
+            bucket.reset()
+
+    def dump_bytecode(self, bucket: jinja2.bccache.Bucket) -> None:
+        try:
+            super().dump_bytecode(bucket)
+        except OSError:
+            pass
+
+
+def _compiled_templates(options: dict[str, object]) -> jinja2.BytecodeCache | None:
+    """The cache of compiled templates for these options, which shape the compiled code as the
+    sources do: the folder is named after them and after Jinja's version."""
+    key = hashlib.sha256(f"{jinja2.__version__} {sorted(options.items())!r}".encode("utf-8")).hexdigest()[:16]
+    folder = cache_folder(f"jinja/{key}")
+    return _CompiledTemplates(str(folder)) if folder is not None else None
 
 
 def finish(text: str) -> str:
